@@ -56,6 +56,7 @@ def run(case, label):
     print(f"{label:28s} wall {wall:7.2f} s  loop {ex['kernel_wall_s']:7.2f} s  setup "
           f"{wall - ex['kernel_wall_s']:6.2f} s  steps "
           f"{ex['n_steps']:6d}  DOFs {ex['n_dof']:6d}  rail {ex['rail_length_m']:7.1f} m  "
+          f"route {ex['route_length_m']:7.1f} m  "
           f"{ns:6.1f} ns/DOF-step", flush=True)
     return wall, ex
 
@@ -69,11 +70,11 @@ def main(which):
         rows = []
         for n in (2, 5, 10, 20):
             w, ex = run(_case("box32_chn", "ice3_8car", 350, n_spans=n), f"R1 {n} spans")
-            rows.append((ex["rail_length_m"], w, ex["kernel_wall_s"]))
+            rows.append((ex["route_length_m"], w, ex["kernel_wall_s"]))
         L = np.log([r[0] for r in rows])
         for j, name in ((1, "wall"), (2, "loop")):
             p = np.polyfit(L, np.log([r[j] for r in rows]), 1)
-            print(f"fitted exponent of {name} time vs rail (route) length: {p[0]:.3f}")
+            print(f"fitted exponent of {name} time vs route length: {p[0]:.3f}")
     if which in ("all", "ballasted"):
         run(_case("box32_chn", "ice3_8car", 300, track="ballasted_zhai", n_spans=3),
             "ICE3 3x32 m ballasted, 300")

@@ -90,7 +90,12 @@ class SolverOptions(Strict):
     dt_safety: fraction of the stability limit used by the default step, default 0.8.
     rail_modes: sine modes per rail; None -> one per support bay (= number of supports N);
         at most 2N + 1.
-    rail_margin_m: rail length kept beyond the outermost wheels at any time (m), default 30.
+    rail_margin_m: rail length kept beyond the outermost wheels at any time (m), on the whole
+        route and in the track window, default 15 (window vs whole route: indices within 0.8 %
+        on four reference cases, tests/validation/test_track_window.py).
+    track_window: rails and track modelled on a window that travels with the train (module
+        docstring, "Track window"), default true; false: the whole route at once (cost per step
+        grows with the route). The spatial model always uses the whole route.
     approach_m: run of the front axle on the approach before the bridge (m), default 30;
         negative: the train starts with its front axle that far on the bridge.
     exit_m: run of the last axle beyond the bridge end (m), default 30.
@@ -113,7 +118,8 @@ class SolverOptions(Strict):
     dt_max_s: float = Field(default=1e-4, gt=0)
     dt_safety: float = Field(default=0.8, gt=0, le=1)
     rail_modes: int | None = Field(default=None, ge=1)
-    rail_margin_m: float = Field(default=30.0, ge=0)
+    rail_margin_m: float = Field(default=15.0, ge=0)
+    track_window: bool = True
     approach_m: float = 30.0
     exit_m: float = Field(default=30.0, ge=0)
     irregularity_ramp_m: float = Field(default=10.0, ge=0)
@@ -172,10 +178,10 @@ def zhai_critical_omega(zeta: float = 0.0, psi: float = PSI, phi: float = PHI) -
 
 
 @njit(cache=True)
-def gather_points(ptr, mode, val, qb, qbd, w, wd, F):
-    """Displacement w and velocity wd of bridge points from the modal state (CSR rows
-    ptr/mode/val of the mode shapes at the points); clears the point forces F."""
-    for p in range(ptr.shape[0] - 1):
+def gather_points(ptr, mode, val, qb, qbd, w, wd, F, p0, p1):
+    """Displacement w and velocity wd of the bridge points p0..p1-1 from the modal state (CSR
+    rows ptr/mode/val of the mode shapes at the points); clears their point forces F."""
+    for p in range(p0, p1):
         s0 = 0.0
         s1 = 0.0
         for j in range(ptr[p], ptr[p + 1]):
@@ -187,11 +193,11 @@ def gather_points(ptr, mode, val, qb, qbd, w, wd, F):
 
 
 @njit(cache=True)
-def element_forces(ptr, dof, coef, bp_of, bpc, k, c, u, v, w, wd, f, F):
-    """Linear spring-dampers on a linear combination of DOFs (CSR ptr/dof/coef) plus, where
-    ``bp_of[e] >= 0``, a bridge point (coefficient bpc): forces subtracted from f and, on the
-    bridge side, from the point forces F (eqs 32-34)."""
-    for e in range(ptr.shape[0] - 1):
+def element_forces(ptr, dof, coef, bp_of, bpc, k, c, u, v, w, wd, f, F, e0, e1):
+    """Linear spring-dampers e0..e1-1 on a linear combination of DOFs (CSR ptr/dof/coef) plus,
+    where ``bp_of[e] >= 0``, a bridge point (coefficient bpc): forces subtracted from f and, on
+    the bridge side, from the point forces F (eqs 32-34)."""
+    for e in range(e0, e1):
         ee = 0.0
         ed = 0.0
         for j in range(ptr[e], ptr[e + 1]):
@@ -209,53 +215,142 @@ def element_forces(ptr, dof, coef, bp_of, bpc, k, c, u, v, w, wd, f, F):
 
 
 @njit(cache=True)
+def lower_point(s, i, Ng, u, v, qb, qbd, fl_ptr, fl_dof, fl_coef, fl_bp, bp_ptr, bp_mode,
+                bp_val):
+    """Displacement and velocity of the fastener lower point of side s at the global support i
+    (of Ng): its structure DOFs plus, where it sits on the deck, the bridge point evaluated
+    from the modal state; (0, 0) for a support outside the route (beyond the rail ends)."""
+    z = 0.0
+    zd = 0.0
+    if i < 0 or i >= Ng:
+        return z, zd
+    idx = s * Ng + i
+    for j in range(fl_ptr[idx], fl_ptr[idx + 1]):
+        z += fl_coef[j] * u[fl_dof[j]]
+        zd += fl_coef[j] * v[fl_dof[j]]
+    bp = fl_bp[idx]
+    if bp >= 0:
+        for j in range(bp_ptr[bp], bp_ptr[bp + 1]):
+            z += bp_val[j] * qb[bp_mode[j]]
+            zd += bp_val[j] * qbd[bp_mode[j]]
+    return z, zd
+
+
+@njit(cache=True)
+def rail_line_point(s, i, Ng, qb, qbd, rl_ptr, rl_mode, rl_val):
+    """Deck displacement and velocity under rail s at the global support i (of Ng): bridge mode
+    shapes on the rail line (CSR rows rl_*, index s * Ng + i); (0, 0) off the bridge and beyond
+    the route."""
+    z = 0.0
+    zd = 0.0
+    if i < 0 or i >= Ng:
+        return z, zd
+    idx = s * Ng + i
+    for j in range(rl_ptr[idx], rl_ptr[idx + 1]):
+        z += rl_val[j] * qb[rl_mode[j]]
+        zd += rl_val[j] * qbd[rl_mode[j]]
+    return z, zd
+
+
+@njit(cache=True)
 def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
     """Generalised forces on the explicit DOFs (f) and modal forces on the bridge (fb).
 
-    I: int arrays (el_ptr, el_dof, el_bp, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, fold_j,
-       w_z, w_roll, w_side, ic); F: float arrays (el_coef, el_bpc, el_k, el_c, fl_coef, bp_val,
-       fold_s, rail_w2, rail_c, w_y, w_x0, w_G, irr_L, irr_R, gvec, sc);
-    W: work arrays (wp, wpd, Fp, bufA, bufB, wth, wc2, b1, b2, P, zr); W2: (S_left, S_right)
-    sine tables; V2: per-side wheel vectors; w_lr: (left wheel indices, right wheel indices);
-    stats: running maxima
-    [fastener force, structure displacement under fasteners] (updated when stats[2] > 0).
+    I: int arrays (sb_ptr, sb_col, bs_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, fold_j,
+       w_z, w_roll, w_side, ic, axes, lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, bs_col,
+       bb_ptr, bb_col); F: float arrays (sb_K, sb_C, bs_K, bs_C, fl_coef, bp_val, fold_s,
+       rail_w2, rail_c, w_y, w_x0, w_G, irr_L, irr_R, gvec, sc, lk_K, lk_C, rl_val, bb_K,
+       bb_C); sb/bs/bb: the track-deck elements condensed onto the bridge modes (build_system);
+    W: work arrays (wp, wpd, Fp, bufA, bufB, wth, wc2, b1, b2, P, zr, zb: base line of the
+    window [z_A, z_B, zd_A, zd_B] x side, then its reactions [R_A, R_B] x side); W2: (S_left,
+    S_right) sine tables; V2: per-side wheel vectors; w_lr: (left wheel indices, right wheel
+    indices); stats: running maxima [fastener force, structure displacement under fasteners]
+    (updated when stats[2] > 0).
+
+    Track window (``win`` = [i0, N_route, d0, d1, p0, p1, ...]): the rails span the global
+    supports i0..i0+N-1; only the structure DOFs d0..d1-1 and the bridge points under the
+    fasteners p0..p1-1 are evaluated (the whole route when the window is off).
     """
-    (el_ptr, el_dof, el_bp, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, fold_j, w_z, w_roll,
-     w_side, ic, axes, lk_ptr, lk_col) = I
-    (el_coef, el_bpc, el_k, el_c, fl_coef, bp_val, fold_s, rail_w2, rail_c, w_y, w_x0, w_G,
-     irr_L, irr_R, gvec, sc, lk_K, lk_C) = F
-    wp, wpd, Fp, bufA, bufB, wth, wc2, b1, b2, P, zr = W
+    (sb_ptr, sb_col, bs_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, fold_j, w_z, w_roll,
+     w_side, ic, axes, lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, bs_col, bb_ptr,
+     bb_col) = I
+    (sb_K, sb_C, bs_K, bs_C, fl_coef, bp_val, fold_s, rail_w2, rail_c, w_y, w_x0, w_G,
+     irr_L, irr_R, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C) = F
+    wp, wpd, Fp, bufA, bufB, wth, wc2, b1, b2, P, zr, zb = W
     N = ic[0]
     nm = ic[1]
     roff = ic[2]
     nw = ic[3]
-    nbp = bp_ptr.shape[0] - 1
+    soff = roff + 2 * nm
+    i0 = win[0]
+    Ng = win[1]
+    d0 = win[2]
+    d1 = win[3]
+    p0 = win[4]
+    p1 = win[5]
     scale = sc[0]
     kf = sc[1]
     cf = sc[2]
     speed = sc[3]
     irr_dx = sc[4]
     rail_L = sc[5]
+    xoff = i0 * sc[6]
     n_irr = irr_L.shape[0]
-    for i in range(f.shape[0]):
+    for i in range(soff):
+        f[i] = gvec[i]
+    for i in range(d0, d1):
         f[i] = gvec[i]
     for m in range(fb.shape[0]):
         fb[m] = 0.0
-    # bridge deck points
-    gather_points(bp_ptr, bp_mode, bp_val, qb, qbd, wp, wpd, Fp)
-    # linear spring-damper elements not touching the bridge, assembled: f -= K u + C v (CSR)
-    for i in range(lk_ptr.shape[0] - 1):
+    # bridge deck points under fasteners
+    gather_points(bp_ptr, bp_mode, bp_val, qb, qbd, wp, wpd, Fp, p0, p1)
+    # linear spring-damper elements not touching the bridge, assembled: f -= K u + C v (CSR);
+    # rows of the vehicles and rails, then of the structure DOFs in the window
+    for r in range(2):
+        ra = 0 if r == 0 else d0
+        rb = soff if r == 0 else d1
+        for i in range(ra, rb):
+            acc = 0.0
+            for j in range(lk_ptr[i], lk_ptr[i + 1]):
+                c = lk_col[j]
+                acc += lk_K[j] * u[c] + lk_C[j] * v[c]
+            f[i] -= acc
+    # spring-damper elements onto the bridge deck (track-bridge, eqs 32, 34), condensed onto
+    # the bridge modes: structure side f_s -= K_sb q_b + C_sb q_b', bridge side
+    # f_b -= K_bs u + C_bs v + K_bb q_b + C_bb q_b'
+    for i in range(d0, d1):
         acc = 0.0
-        for j in range(lk_ptr[i], lk_ptr[i + 1]):
-            c = lk_col[j]
-            acc += lk_K[j] * u[c] + lk_C[j] * v[c]
+        for j in range(sb_ptr[i], sb_ptr[i + 1]):
+            m = sb_col[j]
+            acc += sb_K[j] * qb[m] + sb_C[j] * qbd[m]
         f[i] -= acc
-    # spring-damper elements onto bridge deck points (track-bridge, eqs 32, 34)
-    element_forces(el_ptr, el_dof, el_coef, el_bp, el_bpc, el_k, el_c, u, v, wp, wpd, f, Fp)
+    for m in range(fb.shape[0]):
+        acc = 0.0
+        for j in range(bs_ptr[m], bs_ptr[m + 1]):
+            c = bs_col[j]
+            acc += bs_K[j] * u[c] + bs_C[j] * v[c]
+        for j in range(bb_ptr[m], bb_ptr[m + 1]):
+            n = bb_col[j]
+            acc += bb_K[j] * qb[n] + bb_C[j] * qbd[n]
+        fb[m] -= acc
+    # rail base line of the window: the deck under the rail just outside both ends, per side
+    for s in range(2):
+        za, zda = rail_line_point(s, i0 - 1, Ng, qb, qbd, rl_ptr, rl_mode, rl_val)
+        zbb, zdb = rail_line_point(s, i0 + N, Ng, qb, qbd, rl_ptr, rl_mode, rl_val)
+        zb[4 * s] = za
+        zb[4 * s + 1] = zbb
+        zb[4 * s + 2] = zda
+        zb[4 * s + 3] = zdb
     # fasteners: rail displacement at supports and modal forces by DST-I
     half = 0.5 * scale
     for s in range(2):
         ro = roff + s * nm
+        za = zb[4 * s]
+        dza = zb[4 * s + 1] - za
+        zda = zb[4 * s + 2]
+        dzda = zb[4 * s + 3] - zda
+        ra = 0.0
+        rb = 0.0
         for i in range(N):
             bufA[i] = 0.0
         for k in range(nm):
@@ -264,7 +359,8 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
                 bufA[j] += fold_s[k] * (kf * u[ro + k] + cf * v[ro + k])
         rocket_fft.dst(bufA, bufB, axes, 1, 1.0, False, 1)
         for i in range(N):
-            idx = s * N + i
+            idx = s * Ng + i0 + i
+            fr = (i + 1.0) / (N + 1.0)
             zl = 0.0
             vl = 0.0
             for j in range(fl_ptr[idx], fl_ptr[idx + 1]):
@@ -274,7 +370,8 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
             if bp >= 0:
                 zl += wp[bp]
                 vl += wpd[bp]
-            Ff = half * bufB[i] - kf * zl - cf * vl
+            Ff = (half * bufB[i] + kf * (za + fr * dza) + cf * (zda + fr * dzda)
+                  - kf * zl - cf * vl)
             if stats[2] > 0.0:
                 if Ff > stats[0]:
                     stats[0] = Ff
@@ -285,17 +382,15 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
             if bp >= 0:
                 Fp[bp] += Ff
             bufA[i] = Ff
+            ra -= Ff * (1.0 - fr)
+            rb -= Ff * fr
+        zb[8 + 2 * s] = ra
+        zb[9 + 2 * s] = rb
         rocket_fft.dst(bufA, bufB, axes, 1, 1.0, False, 1)
         for k in range(nm):
             j = fold_j[k]
             if j >= 0:
                 f[ro + k] -= fold_s[k] * half * bufB[j]
-    # bridge modal forces
-    for p in range(nbp):
-        fp = Fp[p]
-        if fp != 0.0:
-            for j in range(bp_ptr[p], bp_ptr[p + 1]):
-                fb[bp_mode[j]] += bp_val[j] * fp
     # rails: modal stiffness and damping (eq 19)
     for s in range(2):
         ro = roff + s * nm
@@ -303,7 +398,7 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
             f[ro + k] -= rail_w2[k] * u[ro + k] + rail_c[k] * v[ro + k]
     # wheel-rail Hertz contact (eqs 28-29): sin(k th_w) by the Chebyshev recurrence, stored in
     # S (n_modes x wheels of the side) -> rail deflection under the wheels S^T q and modal
-    # forces S P (BLAS gemv)
+    # forces S P (BLAS gemv); plus the window's base line at the wheel
     if contact_on:
         kth = math.pi / rail_L
         for s in range(2):
@@ -318,7 +413,7 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
             nn = idx.shape[0]
             ro = roff + s * nm
             for jj in range(nn):
-                th = kth * (w_x0[idx[jj]] + speed * t)
+                th = kth * (w_x0[idx[jj]] + speed * t - xoff)
                 c2[jj] = 2.0 * math.cos(th)
                 s1[jj] = math.sin(th)
                 s0[jj] = 0.0
@@ -331,21 +426,23 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
                     zz[jj] += sk * q
                     s1[jj] = c2[jj] * sk - s0[jj]
                     s0[jj] = sk
+            za = zb[4 * s]
+            dza = zb[4 * s + 1] - za
             for jj in range(nn):
                 w = idx[jj]
-                zr[w] = scale * zz[jj]
                 x = w_x0[w] + speed * t
+                zr[w] = scale * zz[jj] + za + dza * ((x - xoff) / rail_L)
                 r = x / irr_dx
-                i0 = int(r)
-                if i0 < 0:
-                    i0 = 0
-                if i0 > n_irr - 2:
-                    i0 = n_irr - 2
-                fr = r - i0
+                i0r = int(r)
+                if i0r < 0:
+                    i0r = 0
+                if i0r > n_irr - 2:
+                    i0r = n_irr - 2
+                fr = r - i0r
                 if s == 0:
-                    eta = irr_L[i0] * (1.0 - fr) + irr_L[i0 + 1] * fr
+                    eta = irr_L[i0r] * (1.0 - fr) + irr_L[i0r + 1] * fr
                 else:
-                    eta = irr_R[i0] * (1.0 - fr) + irr_R[i0 + 1] * fr
+                    eta = irr_R[i0r] * (1.0 - fr) + irr_R[i0r + 1] * fr
                 dz = u[w_z[w]] + w_y[w] * u[w_roll[w]] - zr[w] - eta
                 if dz > 0.0:
                     rr = dz / w_G[w]
@@ -356,6 +453,9 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
                 Pv[jj] = Pw
                 f[w_z[w]] -= Pw
                 f[w_roll[w]] -= Pw * w_y[w]
+                frw = (x - xoff) / rail_L
+                zb[8 + 2 * s] += Pw * (1.0 - frw)
+                zb[9 + 2 * s] += Pw * frw
             if nn > 0:
                 np.dot(S, Pv, fv)
                 for k in range(nm):
@@ -363,13 +463,106 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
     else:
         for w in range(nw):
             P[w] = 0.0
+    # reactions of the rails' base line (forces on the rail, projected linearly) on the deck
+    # at the window's ends: action = reaction, and the forces derive from the same potential
+    # as the base line (symmetric stiffness)
+    for s in range(2):
+        for e in range(2):
+            i = i0 - 1 if e == 0 else i0 + N
+            if i < 0 or i >= Ng:
+                continue
+            rr = zb[8 + 2 * s + e]
+            idx = s * Ng + i
+            for j in range(rl_ptr[idx], rl_ptr[idx + 1]):
+                fb[rl_mode[j]] += rr * rl_val[j]
+    # bridge modal forces
+    for p in range(p0, p1):
+        fp = Fp[p]
+        if fp != 0.0:
+            for j in range(bp_ptr[p], bp_ptr[p + 1]):
+                fb[bp_mode[j]] += bp_val[j] * fp
 
 
 @njit(cache=True)
-def zhai_predict(u, v, a, a_prev, dt, psi, phi):
-    """Zhai's explicit two-step update (eq 35) in place: u, v to t_n+1 from a_n (a) and a_n-1
-    (a_prev); a_prev is set to a_n. The caller then evaluates a_n+1 from the forces."""
-    for i in range(u.shape[0]):
+def _shift_window(u, v, a, a_prev, qb, qbd, I, F, W):
+    """Move the track window one support bay ahead (module docstring, "Track window").
+
+    The rail state (u, v) is taken to the supports (DST-I), shifted by one bay, the entering
+    support takes the rail-at-rest value of its fastener lower point, the new base line is
+    subtracted and the result goes back to modal coordinates (inverse DST-I); the modal
+    accelerations (a, a_prev) are shifted the same way (entering value 0). Exact for the
+    support values when n_modes = N; then the structure/deck ranges of the new position are
+    taken from the window table."""
+    fl_ptr, fl_dof, fl_bp = I[3], I[4], I[5]
+    bp_ptr, bp_mode = I[6], I[7]
+    ic = I[12]
+    axes = I[13]
+    win = I[16]
+    win_tab = I[17]
+    fl_coef = F[4]
+    bp_val = F[5]
+    rl_ptr, rl_mode = I[18], I[19]
+    rl_val = F[18]
+    scale = F[15][0]
+    bufA = W[3]
+    bufB = W[4]
+    N = ic[0]
+    nm = ic[1]
+    roff = ic[2]
+    i0 = win[0]
+    Ng = win[1]
+    half = 0.5 * scale
+    inv = 1.0 / ((N + 1.0) * scale)
+    for s in range(2):
+        ro = roff + s * nm
+        # old and new base lines (displacement, velocity) and the rail at rest on the
+        # entering support's fastener
+        za, zda = rail_line_point(s, i0 - 1, Ng, qb, qbd, rl_ptr, rl_mode, rl_val)
+        zbo, zdbo = rail_line_point(s, i0 + N, Ng, qb, qbd, rl_ptr, rl_mode, rl_val)
+        zan, zdan = rail_line_point(s, i0, Ng, qb, qbd, rl_ptr, rl_mode, rl_val)
+        zbn, zdbn = rail_line_point(s, i0 + N + 1, Ng, qb, qbd, rl_ptr, rl_mode, rl_val)
+        ze, zde = lower_point(s, i0 + N, Ng, u, v, qb, qbd, fl_ptr, fl_dof, fl_coef, fl_bp,
+                              bp_ptr, bp_mode, bp_val)
+        for which in range(4):
+            if which == 0:
+                x = u
+                a0, b0, a1, b1, ent = za, zbo, zan, zbn, ze
+            elif which == 1:
+                x = v
+                a0, b0, a1, b1, ent = zda, zdbo, zdan, zdbn, zde
+            elif which == 2:
+                x = a
+                a0, b0, a1, b1, ent = 0.0, 0.0, 0.0, 0.0, 0.0
+            else:
+                x = a_prev
+                a0, b0, a1, b1, ent = 0.0, 0.0, 0.0, 0.0, 0.0
+            for i in range(N):
+                bufA[i] = 0.0
+            for k in range(min(nm, N)):
+                bufA[k] = x[ro + k]
+            rocket_fft.dst(bufA, bufB, axes, 1, 1.0, False, 1)
+            # total support values, shifted one bay, minus the new base line
+            for i in range(N - 1):
+                zt = half * bufB[i + 1] + a0 + (b0 - a0) * (i + 2.0) / (N + 1.0)
+                bufA[i] = zt - (a1 + (b1 - a1) * (i + 1.0) / (N + 1.0))
+            bufA[N - 1] = ent - (a1 + (b1 - a1) * N / (N + 1.0))
+            rocket_fft.dst(bufA, bufB, axes, 1, 1.0, False, 1)
+            for k in range(nm):
+                x[ro + k] = bufB[k] * inv
+    win[0] = i0 + 1
+    r = i0 + 1
+    for j in range(4):
+        win[2 + j] = win_tab[r, j]
+
+
+@njit(cache=True)
+def zhai_predict(u, v, a, a_prev, dt, psi, phi, i0=0, i1=-1):
+    """Zhai's explicit two-step update (eq 35) in place on the DOFs i0..i1-1 (default all): u, v
+    to t_n+1 from a_n (a) and a_n-1 (a_prev); a_prev is set to a_n. The caller then evaluates
+    a_n+1 from the forces."""
+    if i1 < 0:
+        i1 = u.shape[0]
+    for i in range(i0, i1):
         ai = a[i]
         ap = a_prev[i]
         u[i] += dt * v[i] + dt * dt * ((0.5 + psi) * ai - psi * ap)
@@ -386,22 +579,39 @@ def _run_chunk(n0, n1, dt, u, v, a, a_prev, f, inv_m, qb, qbd, qbdd, qbp, qbdp, 
     vcheck[0] m; vcheck[1:] the static positions)."""
     psi = PSI
     phi = PHI
-    nexp = u.shape[0]
     nb = qb.shape[0]
     P = W[9]
     zr = W[10]
     nw = P.shape[0]
     nveh = veh_body.shape[0]
+    ic = I[12]
+    win = I[16]
+    soff = ic[2] + 2 * ic[1]
+    Nw = ic[0]
+    sc = F[15]
+    d_sup = sc[6]
+    margin = sc[7]
+    x_front0 = sc[8]
+    speed = sc[3]
     for n in range(n0, n1):
         t = (n + 1) * dt
-        zhai_predict(u, v, a, a_prev, dt, psi, phi)
+        d0 = win[2]
+        d1 = win[3]
+        zhai_predict(u, v, a, a_prev, dt, psi, phi, 0, soff)
+        zhai_predict(u, v, a, a_prev, dt, psi, phi, d0, d1)
         for m in range(nb):
             qbp[m] = qb[m] + dt * qbd[m] + 0.5 * dt * dt * qbdd[m]
             qbdp[m] = qbd[m] + dt * qbdd[m]
         _forces(u, v, qbp, qbdp, t, f, fb, I, F, W, W2, V2, w_lr, True, stats)
-        for i in range(nexp):
+        for i in range(soff):
+            a[i] = f[i] * inv_m[i]
+        for i in range(d0, d1):
             a[i] = f[i] * inv_m[i]
         newmark_step(qb, qbd, qbdd, fb, nm_co)
+        # track window: keep the front wheel at least `margin` from the window's front end
+        while (win[0] < win[6]
+               and x_front0 + speed * t + margin > (win[0] + Nw + 1) * d_sup):
+            _shift_window(u, v, a, a_prev, qb, qbd, I, F, W)
         # records
         for k in range(nveh):
             rec_body[n, 2 * k] = a[veh_body[k, 0]]
@@ -480,6 +690,10 @@ class Geometry:
     x_front0: float
     train_length_m: float
     duration_s: float
+    route_rail_length_m: float = 0.0   # rail coordinates of the whole route (m)
+    n_supports_route: int = 0          # supports of the whole route
+    route_length_m: float = 0.0        # distance run by the front axle (m)
+    track_window: bool = False         # rails on a travelling window (rail_length_m, n_supports)
 
 
 @dataclass
@@ -515,6 +729,80 @@ class System:
     mon_a: np.ndarray = field(default=None)
     speed_ms: float = 0.0
     y_track: float = 0.0
+    win0: np.ndarray = field(default=None)   # track window at t = 0 (I[16] moves in a run)
+
+    def reset_window(self) -> None:
+        """Put the track window back to its position at t = 0."""
+        if self.win0 is not None:
+            self.I[16][:] = self.win0
+
+
+def _window_table(S, Ng: int, N: int, d: float, struct_off: int, x_b0: float, x_b1: float,
+                  on_deck: bool, windowed: bool) -> np.ndarray:
+    """Rows [d0, d1, p0, p1] for every window position i0 = 0..Ng - N: the explicit DOFs of the
+    track structure (global indices) and the bridge points under the fasteners evaluated while
+    the rails span the global supports i0..i0+N-1 (module docstring, "Track window").
+
+    Evaluated: every structure DOF within the window (supports i0-1..i0+N) and, all the time,
+    the whole track structure on the bridge (``on_deck``: some structure DOF is tied to the
+    deck), so that the bridge always carries its track. Structure DOFs are numbered along the
+    track (ttb.track), so each set is one contiguous range."""
+    nd = S.n_dof
+    if not windowed:
+        used = np.asarray(S.fast_bp, dtype=np.int64)
+        used = used[used >= 0]
+        p0, p1 = (int(used.min()), int(used.max()) + 1) if len(used) else (0, 0)
+        return np.array([[struct_off, struct_off + nd, p0, p1]], dtype=np.int64)
+    # x extent of every structure DOF: from the fasteners it carries, then through the
+    # elements to the DOFs below (base plates, ballast blocks)
+    xmin = np.full(nd, np.inf)
+    xmax = np.full(nd, -np.inf)
+    for idx, ent in enumerate(S.fast_entries):
+        x = (idx % Ng + 1) * d
+        for j, _c in ent:
+            xmin[j] = min(xmin[j], x)
+            xmax[j] = max(xmax[j], x)
+    pending = [[j for j, _cc in ent] for ent, *_r in S.elements]
+    while True:
+        changed = False
+        rest = []
+        for js in pending:
+            known = [j for j in js if np.isfinite(xmin[j])]
+            if not known:
+                rest.append(js)
+                continue
+            lo = min(xmin[j] for j in known)
+            hi = max(xmax[j] for j in known)
+            for j in js:
+                if not np.isfinite(xmin[j]):
+                    xmin[j], xmax[j] = lo, hi
+                    changed = True
+        pending = rest
+        if not changed or not pending:
+            break
+    if nd and not np.all(np.isfinite(xmin)):
+        raise RuntimeError("ttb.solver: a track-structure DOF is not tied to any support")
+    cummax = np.maximum.accumulate(xmax) if nd else xmax
+    sufmin = np.minimum.accumulate(xmin[::-1])[::-1] if nd else xmin
+    fbp = np.asarray(S.fast_bp, dtype=np.int64).reshape(2, Ng)
+    n_pos = Ng - N + 1
+    i0 = np.arange(n_pos)
+    xa, xb = i0 * d, (i0 + N + 1) * d
+    if on_deck:
+        xa, xb = np.minimum(xa, x_b0), np.maximum(xb, x_b1)
+    eps = 1e-9 * d
+    d0 = np.searchsorted(cummax, xa - eps, "left")
+    d1 = np.maximum(np.searchsorted(sufmin, xb + eps, "right"), d0)
+    # bridge points under the window's fasteners (supports i0..i0+N-1, both rails)
+    big = np.iinfo(np.int64).max
+    lo_s = np.where(fbp >= 0, fbp, big).min(axis=0)
+    hi_s = np.where(fbp >= 0, fbp, -1).max(axis=0)
+    p0 = np.array([lo_s[k:k + N].min() for k in i0])
+    p1 = np.array([hi_s[k:k + N].max() + 1 for k in i0])
+    none = p1 <= 0
+    p0[none] = 0
+    p1[none] = 0
+    return np.stack([struct_off + d0, struct_off + d1, p0, p1], axis=1).astype(np.int64)
 
 
 def _train_layout(vehicles) -> tuple[list, np.ndarray, float]:
@@ -553,17 +841,33 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
     x_front_end = x_b1 + opt.exit_m + train_len
     need = x_front_end + opt.rail_margin_m
     n1 = scipy.fft.next_fast_len(int(math.ceil(need / d)) + 1)
-    N = n1 - 1
-    L = n1 * d
+    Ng = n1 - 1                      # supports of the whole route
+    L = n1 * d                       # rail coordinates of the whole route
     duration = (x_front_end - x_front0) / speed_ms
-    geo = Geometry(L, d, N, x_b0, x_b1, x_front0, train_len, duration)
+    # track window: the train plus rail_margin_m at both ends plus two bays of slack
+    windowed = False
+    N = Ng
+    if opt.track_window:
+        wm = opt.rail_margin_m
+        nw1 = scipy.fft.next_fast_len(int(math.ceil((train_len + 2 * wm + 2 * d) / d)) + 1)
+        if nw1 - 1 < Ng:
+            windowed = True
+            N = nw1 - 1
+    Lr = (N + 1) * d                 # length of the rail model
+    geo = Geometry(Lr, d, N, x_b0, x_b1, x_front0, train_len, duration,
+                   route_rail_length_m=L, n_supports_route=Ng,
+                   route_length_m=x_front_end - x_front0, track_window=windowed)
 
     nm = opt.rail_modes if opt.rail_modes is not None else N
+    if windowed and nm > N:
+        raise ConfigError(None, "options.rail_modes", f"at most N = {N} (supports of the track "
+                          f"window) with options.track_window true, got {nm}; set "
+                          f"options.track_window: false for more modes than supports")
     if nm > 2 * N + 1:
         raise ConfigError(None, "options.rail_modes", f"at most 2 N + 1 = {2 * N + 1} "
                           f"(N = {N} supports), got {nm}")
     rails = rail_modes(track.rail, d, N, nm)
-    S = build_structure(track, N, x_b0, x_b1)
+    S = build_structure(track, Ng, x_b0, x_b1)
 
     nv = len(vps)
     rail_off = vmod.N_DOF_VEHICLE * nv
@@ -610,13 +914,14 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
                for p in range(nbp)]
     bp_ptr, bp_mode, bp_val = _csr(bp_rows)
 
-    # elements without bridge point -> one sparse K, C (same pattern); the others stay elements
+    # linear elements -> one sparse K, C over the explicit DOFs (same pattern); the elements
+    # onto bridge deck points (track-bridge, eqs 32-34) are condensed onto the bridge modes:
+    # with e = c.u + b w_p, w_p = phi_p . q_b, f -= k e c and f_b -= k e b phi_p, i.e.
+    # f_s -= K_ss u + K_sb q_b (K_ss into the sparse K), f_b -= K_bs u + K_bb q_b (same for C)
     import scipy.sparse as sp
 
     rr, cc, kv, cv = [], [], [], []
-    for ent, bp, _bpc, k, c in elems:
-        if bp >= 0:
-            continue
+    for ent, _bp, _bpc, k, c in elems:
         for da, ca in ent:
             for db, cb in ent:
                 rr.append(da)
@@ -630,15 +935,72 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
     lk_col = A.indices.astype(np.int64)
     lk_K = np.ascontiguousarray(A.data.real)
     lk_C = np.ascontiguousarray(A.data.imag)
-    elems = [e for e in elems if e[1] >= 0]
-    el_ptr, el_dof, el_coef = _csr([e[0] for e in elems])
-    el_bp = np.array([e[1] for e in elems], dtype=np.int64)
-    el_bpc = np.array([e[2] for e in elems], dtype=float)
-    el_k = np.array([e[3] for e in elems], dtype=float)
-    el_c = np.array([e[4] for e in elems], dtype=float)
+    deck_el = [e for e in elems if e[1] >= 0]
+    nmb = int(keep.sum())
+    if deck_el:
+        e_bp = np.array([e[1] for e in deck_el], dtype=np.int64)
+        e_b = np.array([e[2] for e in deck_el], dtype=float)
+        e_k = np.array([e[3] for e in deck_el], dtype=float)
+        e_c = np.array([e[4] for e in deck_el], dtype=float)
+        er, ec, ev = [], [], []
+        for ie, (ent, *_rest) in enumerate(deck_el):
+            for da, ca in ent:
+                er.append(ie)
+                ec.append(da)
+                ev.append(ca)
+        Em = sp.csr_matrix((ev, (er, ec)), shape=(len(deck_el), n_exp))
+        Pe = phi_bp[e_bp] * e_b[:, None]                 # b phi_p per element
+        Ksb = np.asarray(Em.T @ (e_k[:, None] * Pe))
+        Csb = np.asarray(Em.T @ (e_c[:, None] * Pe))
+        Kbb = Pe.T @ (e_k[:, None] * Pe)
+        Cbb = Pe.T @ (e_c[:, None] * Pe)
+    else:
+        Ksb = Csb = np.zeros((n_exp, nmb))
+        Kbb = Cbb = np.zeros((nmb, nmb))
+
+    def _pair_csr(Km, Cm):
+        tk = 1e-14 * max(np.abs(Km).max(initial=0.0), 1e-300)
+        tc = 1e-14 * max(np.abs(Cm).max(initial=0.0), 1e-300)
+        mask = (np.abs(Km) > tk) | (np.abs(Cm) > tc)
+        M = sp.csr_matrix(np.where(mask, Km + 1j * Cm, 0.0))
+        M.eliminate_zeros()
+        M.sort_indices()
+        return (M.indptr.astype(np.int64), M.indices.astype(np.int64),
+                np.ascontiguousarray(M.data.real), np.ascontiguousarray(M.data.imag))
+
+    sb_ptr, sb_col, sb_K, sb_C = _pair_csr(Ksb, Csb)
+    bs_ptr, bs_col, bs_K, bs_C = _pair_csr(Ksb.T, Csb.T)
+    bb_ptr, bb_col, bb_K, bb_C = _pair_csr(Kbb, Cbb)
     fl_ptr, fl_dof, fl_coef = _csr([[(struct_off + j, c) for j, c in ent]
                                     for ent in S.fast_entries])
     fl_bp = np.array(S.fast_bp, dtype=np.int64)
+    deck_dofs = np.flatnonzero(np.diff(sb_ptr) > 0)
+    win_tab = _window_table(S, Ng, N, d, struct_off, x_b0, x_b1, len(deck_dofs) > 0, windowed)
+    # deck under the rails at every support on the bridge (base line of the track window)
+    yr = float(track.rail_half_distance.value)
+    xs_sup = np.arange(1, Ng + 1) * d
+    on_b = (xs_sup >= x_b0) & (xs_sup <= x_b1)
+    rl_rows = [[] for _ in range(2 * Ng)]
+    if on_b.any():
+        xb_ = xs_sup[on_b] - x_b0
+        wv = bm.shapes(xb_, "w")[:, keep]
+        th = bm.shapes(xb_, "theta")[:, keep]
+        tol_rl = 1e-12 * max(np.abs(wv).max(initial=0.0) + np.abs(th).max(initial=0.0), 1e-300)
+        for s_, y_ in ((0, -yr), (1, yr)):
+            ph = wv + (ecc + y_) * th
+            for r_, i_ in enumerate(np.flatnonzero(on_b)):
+                rl_rows[s_ * Ng + i_] = [(m, ph[r_, m])
+                                         for m in np.flatnonzero(np.abs(ph[r_]) > tol_rl)]
+    rl_ptr, rl_mode, rl_val = _csr(rl_rows)
+    # first window position: the front wheel at least the window margin from its front end
+    x_lead = max((w["x0"] for w in wheel_rows), default=0.0)
+    wm = opt.rail_margin_m
+    i_start = min(max(int(math.ceil((x_lead + wm) / d - 1e-9)) - (N + 1), 0), len(win_tab) - 1)
+    win = np.array([i_start, Ng, *win_tab[i_start], len(win_tab) - 1, int(windowed)],
+                   dtype=np.int64)
+    # DOFs outside the window at t = 0 stay at rest and out of the static problem
+    active[struct_off:win[2]] = False
+    active[win[3]:] = False
 
     # rail geometry: irregularity (faded in) + settlement + extra profile
     if irregularity is not None:
@@ -672,25 +1034,27 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
     kf = float(track.fastener.k_vertical.value)
     cf = float(track.fastener.c_vertical.value)
     nw = len(wheel_rows)
-    sc = np.array([rails.scale, kf, cf, float(speed_ms), dx, L])
+    sc = np.array([rails.scale, kf, cf, float(speed_ms), dx, Lr, d, wm, x_lead])
     ic = np.array([N, nm, rail_off, nw], dtype=np.int64)
-    I = (el_ptr, el_dof, el_bp, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, rails.fold_j,
+    I = (sb_ptr, sb_col, bs_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, rails.fold_j,
          np.array([w["z"] for w in wheel_rows], dtype=np.int64),
          np.array([w["roll"] for w in wheel_rows], dtype=np.int64),
          np.array([w["side"] for w in wheel_rows], dtype=np.int64), ic,
-         np.zeros(1, dtype=np.int64), lk_ptr, lk_col)
-    F = (el_coef, el_bpc, el_k, el_c, fl_coef, bp_val, rails.fold_s.astype(float),
+         np.zeros(1, dtype=np.int64), lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, bs_col,
+         bb_ptr, bb_col)
+    F = (sb_K, sb_C, bs_K, bs_C, fl_coef, bp_val, rails.fold_s.astype(float),
          rails.omega**2, rail_c, np.array([w["y"] for w in wheel_rows]),
          np.array([w["x0"] for w in wheel_rows]), np.array([w["G"] for w in wheel_rows]),
-         zL, zR, gvec, sc, lk_K, lk_C)
+         zL, zR, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C)
     W = (np.zeros(nbp), np.zeros(nbp), np.zeros(nbp), np.zeros(N), np.zeros(N), np.zeros(nw),
-         np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(nw))
+         np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(12))
     wl = np.array([i for i, w in enumerate(wheel_rows) if w["side"] == 0], dtype=np.int64)
     wr = np.array([i for i, w in enumerate(wheel_rows) if w["side"] == 1], dtype=np.int64)
     W2 = (np.zeros((nm, len(wl))), np.zeros((nm, len(wr))))
     V2 = tuple(np.zeros(len(ix)) for ix in (wl, wl, wl, wl, wr, wr, wr, wr)) + (
         np.zeros(nm), np.zeros(nm), np.zeros(len(wl)), np.zeros(len(wr)))
     sys_ = System(geo=geo, vehicles=vps, veh_offsets=offs, bridge=bm, rails=rails, structure=S,
+                  win0=win.copy(),
                   n_exp=n_exp, rail_off=rail_off, struct_off=struct_off, mass=mass, inv_m=inv_m,
                   active=active, I=I, F=F, W=W, W2=W2, V2=V2, w_lr=(wl, wr),
                   wheel_info=wheel_rows, speed_ms=float(speed_ms),
@@ -812,11 +1176,24 @@ def contact_rows(sys_: System) -> np.ndarray:
     n = len(act) + len(sys_.bridge_omega)
     G = np.zeros((len(sys_.wheel_info), n))
     r = sys_.rails
+    na = len(act)
+    win = sys_.I[16]
+    i0, Ng = int(win[0]), int(win[1])
+    rl_ptr, rl_mode, rl_val = sys_.I[18], sys_.I[19], sys_.F[18]
+    xoff = i0 * sys_.geo.spacing_m
     for iw, w in enumerate(sys_.wheel_info):
         G[iw, pos[w["z"]]] += 1.0
         G[iw, pos[w["roll"]]] += w["y"]
         ro = sys_.rail_off + w["side"] * r.n_modes
-        G[iw, pos[ro:ro + r.n_modes]] -= r.shape([w["x0"]])[0]
+        G[iw, pos[ro:ro + r.n_modes]] -= r.shape([w["x0"] - xoff])[0]
+        # base line of the track window: the deck under the rail just outside its ends
+        fr = (w["x0"] - xoff) / r.length_m
+        for i, wgt in ((i0 - 1, 1.0 - fr), (i0 + r.n_supports, fr)):
+            if not 0 <= i < Ng:
+                continue
+            idx = w["side"] * Ng + i
+            for j in range(rl_ptr[idx], rl_ptr[idx + 1]):
+                G[iw, na + rl_mode[j]] -= wgt * rl_val[j]
     return G
 
 
@@ -910,6 +1287,7 @@ def static_equilibrium(sys_: System, tol: float = 1e-11, max_iter: int = 40):
     Returns (u, qb, P_wheels, K, G): explicit state, bridge modal state, wheel forces (N), the
     linear stiffness and the contact rows (for the stability estimate).
     """
+    sys_.reset_window()
     act = np.flatnonzero(sys_.active)
     K = linear_stiffness(sys_)
     G = contact_rows(sys_)
@@ -1304,6 +1682,8 @@ def run_case(case, progress: bool = False) -> ModelOutput:
     hist = history_frame(res, channels, every=every)
     extra.update({"dt_s": res.dt, "n_steps": res.n_steps, "f_max_explicit_hz":
                   res.omega_max / (2 * math.pi), "rail_length_m": sys_.geo.rail_length_m,
+                  "route_length_m": sys_.geo.route_length_m,
+                  "track_window": bool(sys_.geo.track_window),
                   "n_dof": int(sys_.active.sum()) + len(sys_.bridge_omega),
                   "kernel_wall_s": res.wall_s["kernel"]})
     return ModelOutput(indices=ind, history=hist, extra=extra)

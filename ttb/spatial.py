@@ -289,9 +289,10 @@ def _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd):
         f[i] = 0.0
     # bridge points, lateral
     nbp = bl_ptr.shape[0] - 1
-    gather_points(bl_ptr, bl_mode, bl_val, qb, qbd, wpl, wpld, Fpl)
+    gather_points(bl_ptr, bl_mode, bl_val, qb, qbd, wpl, wpld, Fpl, 0, nbp)
     # linear elements (vehicle lateral/longitudinal, structure lateral supports)
-    element_forces(le_ptr, le_dof, le_coef, le_bp, le_bpc, le_k, le_c, u, v, wpl, wpld, f, Fpl)
+    element_forces(le_ptr, le_dof, le_coef, le_bp, le_bpc, le_k, le_c, u, v, wpl, wpld, f, Fpl,
+                   0, le_ptr.shape[0] - 1)
     # yaw dampers (Maxwell, saturating)
     nmd = md_ptr.shape[0] - 1
     for e in range(nmd):
@@ -729,7 +730,8 @@ def build_spatial(bridge_params, vehicles, track, speed_ms: float, options: Solv
     kinds = list(options.bridge_mode_kinds)
     if "lateral" not in kinds:
         kinds.append("lateral")
-    opt_v = options.model_copy(update={"bridge_mode_kinds": kinds})
+    # the spatial model keeps the rails over the whole route (no track window in this version)
+    opt_v = options.model_copy(update={"bridge_mode_kinds": kinds, "track_window": False})
     vs = build_system(bridge_params, vehicles, track, speed_ms, opt_v, irregularity=irregularity,
                       seed=seed, extra_profile=extra_profile)
     rail = track.rail

@@ -21,6 +21,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 from coupled_cases import beam, direct_track, vehicle
 
 from ttb.solver import SolverOptions, build_system, history_frame, run_system
@@ -41,17 +42,24 @@ def fryba_midspan(P, t, n_modes=50):
     return out
 
 
-def test_soft_sprung_mass_tends_to_moving_force():
+@pytest.mark.parametrize("track_window", [True, False])
+def test_soft_sprung_mass_tends_to_moving_force(track_window):
+    """Whole-route rails ride on the deck as explicit beams, so the deck takes MB minus the two
+    rails (2 x 60 kg/m); with the track window the rails only model the motion relative to the
+    window's base line and the rails' deck-following mass is the bridge's own (superimposed dead
+    load, ttb.solver "Track window"), so the deck takes MB."""
     mu = 2.0
     kv = MV * (2 * math.pi * 0.05) ** 2
     veh = vehicle(Mc=MV - 6 * mu, Mt=mu, Mw=mu, Kpz=2e8, Cpz=0.0, Ksz=kv / 4, Csz=0.0,
                   Lc=1e-3, Lt=1e-3, Icy=10.0, Icx=10.0, Ity=0.01, Itx=2 * mu, Iwx=2 * mu)
-    br = beam(L, 3.5e10, EI / 3.5e10, MB - 120.0)
+    br = beam(L, 3.5e10, EI / 3.5e10, MB if track_window else MB - 120.0)
     tr = direct_track(1e5, 60.0, 1e9, 0.0, 0.125)
     opt = SolverOptions(rail_margin_m=5.0, approach_m=0.0, exit_m=0.0, irregularity_ramp_m=0.0,
                         bridge_f_max_hz=400.0, bridge_elements_per_span=40,
-                        bridge_mode_kinds=["vertical"], contact_G=1e-7, dt_s=2e-5)
+                        bridge_mode_kinds=["vertical"], contact_G=1e-7, dt_s=2e-5,
+                        track_window=track_window)
     sys_ = build_system(br, [(veh, 2e-3)], tr, V, opt)
+    assert sys_.geo.track_window == track_window
     res = run_system(sys_, opt, duration_s=0.98)
     h = history_frame(res, ["w_mid_span1"])
     t = h["t_s"].to_numpy()
@@ -143,7 +151,8 @@ def test_convergence_in_time_step_and_rail_modes():
     """Reference: convergence under refinement. A realistic case (Zhai car, 32 m box girder, CRTS
     II slab, German low-interference irregularity, 300 km/h): halving dt and raising the rail mode
     count by 50 % change the peak deck deflection by < 0.5 % and the peak wheel force and car-body
-    acceleration by < 3 % (their high-frequency content converges more slowly)."""
+    acceleration by < 3 % (their high-frequency content converges more slowly). The refined-mode
+    run uses the whole-route rail instead of the track window."""
     from ttb import metrics
 
     def run(**kw):
@@ -154,7 +163,10 @@ def test_convergence_in_time_step_and_rail_modes():
 
     base, s0 = run(dt_s=1e-4)
     half, _ = run(dt_s=5e-5)
-    modes, _ = run(dt_s=5e-5, rail_modes=int(1.5 * s0.geo.n_supports))
+    # more modes than supports needs the whole-route rail (the track window keeps at most one
+    # mode per support), so this run also checks the window against the whole route
+    modes, _ = run(dt_s=5e-5, track_window=False,
+                   rail_modes=int(1.5 * s0.geo.n_supports_route))
     for other, what in ((half, "dt/2"), (modes, "1.5 x rail modes")):
         for key, tol in (("deflection_max_m", 0.005), ("wheel_rail_force_max_N", 0.03),
                          ("carbody_acc_vertical_max_ms2", 0.03)):

@@ -361,7 +361,9 @@ def test_time_step_convergence_of_lateral_indices():
     off = float(vp.geometry.Lc.value + vp.geometry.Lt.value)
     out = []
     for dt in (1e-4, 5e-5):
-        opt = SolverOptions(dt_s=dt)
+        # the case as measured (30 m of rail beyond the wheels; the default is 15 m since the
+        # track window, which changes the route and so the irregularity sample)
+        opt = SolverOptions(dt_s=dt, rail_margin_m=30.0)
         ss = build_spatial(br, [(vp, off)], tr, 250 / 3.6, opt, irregularity=irr, seed=2)
         ind, _ = lateral_indices(run_spatial(ss, opt))
         out.append(ind)
@@ -389,7 +391,10 @@ def test_vertical_response_matches_the_vertical_model():
             "train": one_car, "track": "double_block", "irregularity": None,
             "options": {"approach_m": 5.0, "exit_m": 5.0, "rail_margin_m": 8.0},
             "outputs": {"history": chans, "history_dt_s": 0.002}}
-    a = run_case(build_case(case)).history
+    # the spatial model keeps the rails over the whole route: compare with the vertical model
+    # on the whole route too (the track window is checked in test_track_window.py)
+    whole = {**case, "options": {**case["options"], "track_window": False}}
+    a = run_case(build_case(whole)).history
     b = run_case(build_case({**case, "model": "coupled_spatial"})).history
     assert np.allclose(a["t_s"], b["t_s"])
     for c in chans:

@@ -37,12 +37,12 @@ def _track():
     return direct_track(E * I, M, KPAD, 0.0, D, k_sub=1e13, bed=50.0)
 
 
-def _system(rail_modes=None, margin=15.0):
+def _system(rail_modes=None, margin=15.0, track_window=True):
     tr = _track()
     br = beam(4.0, 3.5e10, 0.5, 5000.0)
     veh = library.load("vehicle", "zhai_high_speed_car")
     opt = SolverOptions(rail_margin_m=margin, approach_m=20.0, exit_m=0.0,
-                        rail_modes=rail_modes)
+                        rail_modes=rail_modes, track_window=track_window)
     # short bridge 20 m ahead: the vehicle sits on the approach (bed blocks on stiff subgrade)
     return build_system(br, [(veh, 10.2)], tr, 50.0, opt)
 
@@ -73,9 +73,11 @@ def test_static_deflection_vs_winkler():
 
 
 def test_pinned_pinned_frequency():
-    sys0 = _system(margin=2.0)
+    # 2N + 1 modes (the aliased ones resolve the mid-bay motion): more modes than supports,
+    # so the whole-route rail (the track window keeps at most N)
+    sys0 = _system(margin=2.0, track_window=False)
     N = sys0.geo.n_supports
-    sys_ = _system(rail_modes=2 * N + 1, margin=2.0)
+    sys_ = _system(rail_modes=2 * N + 1, margin=2.0, track_window=False)
     K = linear_stiffness(sys_)
     act = np.flatnonzero(sys_.active)
     pos = -np.ones(sys_.n_exp, dtype=int)
