@@ -318,34 +318,61 @@ _HERMITE_POLY = np.array([[1.0, 0.0, -3.0, 2.0],
                           [0.0, 0.0, -1.0, 1.0]])
 
 
-def _eigh_by_blocks(K: np.ndarray, M: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Generalised eigenproblem K phi = lam M phi (scipy.linalg.eigh), ascending.
+class _Coo:
+    """Triplet accumulator for the sparse assembly of the global matrices."""
 
-    The DOFs are split into the connected components of the coupling graph of K and M
-    (scipy.sparse.csgraph): for the centroid-axis model these are the axial, lateral, vertical
-    and torsion fields of every independent girder. Each block is solved on its own -- exact,
-    much cheaper for large models, and the modes of n identical simply supported spans stay
-    localised on one span each instead of being arbitrary mixtures of the degenerate set.
+    def __init__(self) -> None:
+        self.r: list[np.ndarray] = []
+        self.c: list[np.ndarray] = []
+        self.v: list[np.ndarray] = []
+
+    def add(self, rows, cols, block) -> None:
+        rows = np.asarray(rows, dtype=np.int64)
+        cols = np.asarray(cols, dtype=np.int64)
+        blk = np.asarray(block, dtype=float)
+        self.r.append(np.repeat(rows, len(cols)))
+        self.c.append(np.tile(cols, len(rows)))
+        self.v.append(blk.ravel())
+
+    def csr(self, n: int):
+        import scipy.sparse as sp
+
+        if not self.r:
+            return sp.csr_matrix((n, n))
+        A = sp.coo_matrix((np.concatenate(self.v), (np.concatenate(self.r),
+                                                    np.concatenate(self.c))), shape=(n, n))
+        A = A.tocsr()
+        A.sum_duplicates()
+        return A
+
+
+def _eigh_by_blocks(K, M) -> list[tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """Generalised eigenproblem K phi = lam M phi (scipy.linalg.eigh) by independent blocks.
+
+    K, M: scipy.sparse matrices (or dense arrays). The DOFs are split into the connected
+    components of the coupling graph of K and M (scipy.sparse.csgraph): for the centroid-axis
+    model these are the axial, lateral, vertical and torsion fields of every independent girder.
+    Each block is solved on its own -- exact, much cheaper for large models, and the modes of n
+    identical simply supported spans stay localised on one span each instead of being arbitrary
+    mixtures of the degenerate set. Returns [(dofs, eigenvalues ascending, eigenvectors on
+    those dofs)] per block, in component order.
     """
-    from scipy.sparse import csr_matrix
+    import scipy.sparse as sp
     from scipy.sparse.csgraph import connected_components
 
-    n = K.shape[0]
-    ncomp, label = connected_components(csr_matrix((K != 0) | (M != 0)), directed=False)
-    if ncomp == 1:
-        return scipy.linalg.eigh(K, M)
-    lams, vecs = [], []
+    Ks = sp.csr_matrix(K)
+    Ms = sp.csr_matrix(M)
+    pattern = (abs(Ks) + abs(Ms)).tocsr()
+    pattern.eliminate_zeros()
+    ncomp, label = connected_components(pattern, directed=False)
+    out = []
     for c in range(ncomp):
         sel = np.flatnonzero(label == c)
-        lg, vg = scipy.linalg.eigh(K[np.ix_(sel, sel)], M[np.ix_(sel, sel)])
-        full = np.zeros((n, len(lg)))
-        full[sel] = vg
-        lams.append(lg)
-        vecs.append(full)
-    lam = np.concatenate(lams)
-    vec = np.concatenate(vecs, axis=1)
-    order = np.argsort(lam, kind="stable")
-    return lam[order], vec[:, order]
+        Kc = Ks[sel][:, sel].toarray()
+        Mc = Ms[sel][:, sel].toarray()
+        lg, vg = scipy.linalg.eigh(Kc, Mc)
+        out.append((sel, lg, vg))
+    return out
 
 
 # ----------------------------------------------------------------------------------------------
@@ -443,9 +470,9 @@ class BridgeModel:
         # pier DOFs (w, v of every pier top) appended after the node DOFs
         n_piers = self.n_spans - 1 if p.piers is not None else 0
         ndof = nn * _NDOF_NODE + 2 * n_piers
-        K = np.zeros((ndof, ndof))
-        M = np.zeros((ndof, ndof))
-        C = np.zeros((ndof, ndof))
+        K = _Coo()
+        M = _Coo()
+        C = _Coo()
         # dof map: physical dof -> matrix row (rigid bearings on piers share the pier dof)
         dof = np.arange(nn * _NDOF_NODE).reshape(nn, _NDOF_NODE)
         fixed: set[int] = set()
@@ -505,32 +532,32 @@ class BridgeModel:
             dw = row_of[[dof[a, _W], dof[a, _DW], dof[b, _W], dof[b, _DW]]]
             dt_ = row_of[[dof[a, _TX], dof[b, _TX]]]
             du = row_of[[dof[a, _U], dof[b, _U]]]
-            K[np.ix_(dw, dw)] += kb_v
-            M[np.ix_(dw, dw)] += mb
-            K[np.ix_(dv, dv)] += kb_l
-            M[np.ix_(dv, dv)] += mb
-            K[np.ix_(dt_, dt_)] += kt
-            M[np.ix_(dt_, dt_)] += Im * mt
-            K[np.ix_(du, du)] += ka
-            M[np.ix_(du, du)] += m * ma
+            K.add(dw, dw, kb_v)
+            M.add(dw, dw, mb)
+            K.add(dv, dv, kb_l)
+            M.add(dv, dv, mb)
+            K.add(dt_, dt_, kt)
+            M.add(dt_, dt_, Im * mt)
+            K.add(du, du, ka)
+            M.add(du, du, m * ma)
         # bearings and piers
         for a, b, kval, cval in springs:
             if math.isinf(kval):
                 continue
             ra = row_of[a]
             if b < 0:
-                K[ra, ra] += kval
-                C[ra, ra] += cval
+                K.add([ra], [ra], [[kval]])
+                C.add([ra], [ra], [[cval]])
             else:
                 rb = row_of[b]
-                K[np.ix_([ra, rb], [ra, rb])] += kval * np.array([[1.0, -1.0], [-1.0, 1.0]])
-                C[np.ix_([ra, rb], [ra, rb])] += cval * np.array([[1.0, -1.0], [-1.0, 1.0]])
+                K.add([ra, rb], [ra, rb], kval * np.array([[1.0, -1.0], [-1.0, 1.0]]))
+                C.add([ra, rb], [ra, rb], cval * np.array([[1.0, -1.0], [-1.0, 1.0]]))
         for j in range(1, n_piers + 1):
             pw, pv = pier_dofs(j)
-            K[pw, pw] += float(p.piers.k_vertical)
-            K[pv, pv] += float(p.piers.k_lateral)
-            M[pw, pw] += float(p.piers.mass)
-            M[pv, pv] += float(p.piers.mass)
+            K.add([pw], [pw], [[float(p.piers.k_vertical)]])
+            K.add([pv], [pv], [[float(p.piers.k_lateral)]])
+            M.add([pw], [pw], [[float(p.piers.mass)]])
+            M.add([pv], [pv], [[float(p.piers.mass)]])
         # groups for the mode classification
         group = np.full(ndof, -1)
         for q, g in ((_U, 0), (_V, 1), (_DV, 1), (_W, 2), (_DW, 2), (_TX, 3)):
@@ -543,27 +570,52 @@ class BridgeModel:
         gone = fixed_rows | set(merged.tolist())
         free = np.array([r for r in range(ndof) if r not in gone], dtype=np.int64)
         self._ndof = ndof
-        self._K, self._M, self._C = K, M, C
+        self._Ks, self._Ms, self._Cs = K.csr(ndof), M.csr(ndof), C.csr(ndof)
         self._free = free
         self._row_of = row_of
         self._dof = dof
         self._group = group
 
+    # dense views of the assembled matrices (ndof x ndof), built on demand
+    @property
+    def _K(self) -> np.ndarray:
+        return self._Ks.toarray()
+
+    @property
+    def _M(self) -> np.ndarray:
+        return self._Ms.toarray()
+
+    @property
+    def _C(self) -> np.ndarray:
+        return self._Cs.toarray()
+
     def _solve(self, f_max_hz: float | None, n_modes: int | None) -> None:
         free = self._free
-        Kf = self._K[np.ix_(free, free)]
-        Mf = self._M[np.ix_(free, free)]
+        Kf = self._Ks[free][:, free].tocsc()
+        Mf = self._Ms[free][:, free].tocsr()
         self._Kf = Kf
         gfree = self._group[free]
-        lam, vec = _eigh_by_blocks(Kf, Mf)
+        blocks = _eigh_by_blocks(Kf, Mf)
+        # eigenvalues of all blocks, ascending (stable: block order for equal values)
+        lam_all = np.concatenate([lg for _s, lg, _v in blocks])
+        blk = np.concatenate([np.full(len(lg), c) for c, (_s, lg, _v) in enumerate(blocks)])
+        loc = np.concatenate([np.arange(len(lg)) for _s, lg, _v in blocks])
+        order = np.argsort(lam_all, kind="stable")
+        lam, blk, loc = lam_all[order], blk[order], loc[order]
+        # kinetic-energy share of each DOF group per mode (M is block diagonal by group)
+        sh_blocks = []
+        for sel, _lg, vg in blocks:
+            Mv = Mf[sel][:, sel] @ vg
+            sh = np.zeros((4, vg.shape[1]))
+            for g in range(4):
+                gs = gfree[sel] == g
+                if gs.any():
+                    sh[g] = np.sum(Mv[gs] * vg[gs], axis=0)
+            sh_blocks.append(sh)
+        shares = np.stack([sh_blocks[c][:, j] for c, j in zip(blk, loc, strict=True)],
+                          axis=1) if len(lam) else np.zeros((4, 0))
         lam = np.clip(lam, 0.0, None)
         freq = np.sqrt(lam) / (2 * np.pi)
-        # classification by kinetic-energy share of each DOF group (M is block diagonal)
-        shares = np.zeros((4, vec.shape[1]))
-        for g in range(4):
-            sel = gfree == g
-            vs = vec[sel]
-            shares[g] = np.sum((Mf[np.ix_(sel, sel)] @ vs) * vs, axis=0)
         names = np.array(["axial", "lateral", "vertical", "torsion"])
         kind = np.where(shares.max(axis=0) > 0.8, names[shares.argmax(axis=0)], "mixed")
         vert = np.flatnonzero(kind == "vertical")
@@ -585,7 +637,10 @@ class BridgeModel:
             idx = idx[:n_modes] if f_max_hz is not None else np.arange(min(n_modes, len(freq)))
         if len(idx) == 0:
             raise ValueError(f"no mode below f_max_hz = {fcut:g} Hz")
-        vec = vec[:, idx]
+        vec = np.zeros((len(free), len(idx)))
+        for col, i in enumerate(idx):
+            sel, _lg, vg = blocks[blk[i]]
+            vec[sel, col] = vg[:, loc[i]]
         # deterministic sign: largest component positive
         big = np.argmax(np.abs(vec), axis=0)
         vec = vec * np.sign(vec[big, np.arange(vec.shape[1])])
@@ -617,8 +672,8 @@ class BridgeModel:
             if d.add_delta_zeta:
                 pct += en1991.delta_zeta_percent(L)
             z = np.full(n, pct / 100.0)
-        Cf = self._C[np.ix_(self._free, self._free)]
-        if np.any(Cf):
+        Cf = self._Cs[self._free][:, self._free]
+        if Cf.nnz and np.any(Cf.data):
             cm = np.sum((Cf @ self.phi_dof) * self.phi_dof, axis=0)
             z = z + cm / (2.0 * np.maximum(self.omega, 1e-12))
         return z
@@ -678,14 +733,18 @@ class BridgeModel:
         out[~on] = 0.0
         return out
 
-    def shapes(self, x_m, quantity: str = "w") -> np.ndarray:
+    def shapes(self, x_m, quantity: str = "w", coeffs=None) -> np.ndarray:
         """Mass-normalised mode shapes at deck positions x (m): array (len(x), n_modes).
 
         quantity: ``w`` vertical (down +), ``dw`` slope, ``d2w`` curvature, ``v`` lateral
         (right +), ``dv``, ``d2v``, ``theta`` torsion about +x, ``u`` axial. Zero off the bridge.
         Evaluated with the element shape functions (Hermite cubic / linear).
+        coeffs: optional (n_modes, k) combination; returns ``shapes(x) @ coeffs`` (len(x), k),
+        evaluated directly on the combined shapes (cheaper when k << n_modes).
         """
-        return self._evaluate(x_m, quantity, self._phi_full)
+        if coeffs is None:
+            return self._evaluate(x_m, quantity, self._phi_full)
+        return self._evaluate(x_m, quantity, self._phi_full @ np.asarray(coeffs, dtype=float))
 
     def response(self, x_m, modal, y_m: float = 0.0, deck_band: bool = False) -> np.ndarray:
         """Physical vertical response of deck points (x, y) from modal coordinates.
@@ -747,10 +806,17 @@ class BridgeModel:
                 r = pos[rows[d]]
                 if r >= 0:
                     F[r, s] += val
-        U = scipy.linalg.solve(self._Kf, F, assume_a="pos")
+        U = self._kf_factor().solve(F)
         full = np.zeros((self._ndof + 1, len(xs)))
         full[self._free] = U
         return full
+
+    def _kf_factor(self):
+        """Sparse LU of the free stiffness (cached)."""
+        if getattr(self, "_kf_lu", None) is None:
+            import scipy.sparse.linalg
+            self._kf_lu = scipy.sparse.linalg.splu(self._Kf.tocsc())
+        return self._kf_lu
 
     def static_deflection(self, x_load_m: float, x_m, y_m: float = 0.0) -> np.ndarray:
         """Static vertical displacement w + theta*y (m) at x for a 1 N load at (x_load, y)."""

@@ -92,9 +92,11 @@ def quasi_static_deflection(res, dx_m: float = 0.05) -> np.ndarray:
     behind, loads = static_axle_loads(res)
     Lb = bm.length_m
     xg = np.linspace(0.0, Lb, int(np.ceil(Lb / dx_m)) + 1)
-    shg = (bm.shapes(xg, "w") + sys_.y_track * bm.shapes(xg, "theta"))[:, keep]
     mids = [i for i, lab in enumerate(sys_.mon_labels) if lab.startswith("mid_")]
-    il = shg @ (sys_.mon_w[mids] / sys_.bridge_omega**2).T  # (n_grid, n_spans)
+    coef = np.zeros((len(keep), len(mids)))
+    coef[keep] = (sys_.mon_w[mids] / sys_.bridge_omega**2).T
+    # influence lines (n_grid, n_spans): the shapes combined before evaluation
+    il = bm.shapes(xg, "w", coef) + sys_.y_track * bm.shapes(xg, "theta", coef)
     xf = np.arange(0.0, Lb + behind.max() + dx_m, dx_m)  # front axle position on the deck
     out = np.zeros(len(mids))
     for j in range(len(mids)):

@@ -44,13 +44,43 @@ History channels (``case.outputs.history``), all SI, z down positive:
 The history is sampled every ``outputs.history_dt_s`` (rounded to a multiple of dt; None: every
 step), column ``t_s`` first.
 
-Cost and known limits: the rails (and the track below them) are modelled over the whole route
-(train length at both ends + approach + bridge + exit + margins), so the cost per step grows
-with the route length and the total cost roughly with its square; a moving track window (as in
-[vtcm], parameters.md §5.2) would make it linear. The static equilibrium assembles a dense
-stiffness (unit columns of the force routine) and factorises it once: sparse LU of the vehicle
-and track-structure block, Cholesky of the Schur complement on the (densely coupled) rail and
-bridge modes (O(n_s n_d^2) rather than O(n^3)).
+Track window
+------------
+The route runs from rail_margin_m behind the last axle at the start to rail_margin_m ahead of
+the front axle at the end (train length at both ends + approach + bridge + exit). By default
+(``track_window``) the rails are not modelled over all of it but over a window of N supports
+(the train plus rail_margin_m at both ends plus two bays, N + 1 a fast DST length) that travels
+with the train, as the moving-window option of [vtcm] (parameters.md §5.2):
+
+* Rail displacement = sine modes of the window (eq 22 with the window length) + a *base line*,
+  linear between the deck displacements under the rail just outside the window's two ends
+  (zero off the bridge), so the window's pinned ends ride on a deflected deck without loading
+  it. The base line enters the fastener and wheel gaps; the forces on the rail, projected
+  linearly, act on the deck at those two points (the same potential: symmetric stiffness,
+  action = reaction). The rails' deck-following mass is not in the window's modes: it is part
+  of the deck mass (superimposed dead load in ``BridgeParams.section.mass``).
+* When the front wheel comes within rail_margin_m of the window's front end the window moves
+  one bay (:func:`_shift_window`): the rail state goes to the supports (DST-I), is shifted by
+  one support, the entering support takes the rail at rest on its fastener, the new base line
+  is subtracted and the state goes back to modes -- exact at the supports for n_modes = N (more
+  modes than supports need ``track_window: false``).
+* The track structure is evaluated inside the window (supports i0-1..i0+N). On the bridge
+  (``bridge_track``) either also only there (``window``, default: outside the window the track
+  is the deck's superimposed dead load, which the bridge mass already includes; a structure
+  DOF entering the window starts in the static follow of the deck, E = -K_ss^-1 K_sb) or over
+  the whole bridge all the time (``whole``). The track-deck elements are condensed onto the
+  bridge modes (K_sb, K_bb), so the deck points are only evaluated under fasteners that sit on
+  the deck.
+
+The cost per step then depends on the train, not on the route: the total cost grows linearly
+with the route length (benchmarks/bench_coupled.py). Window against whole route (same route,
+same irregularity sample): tests/validation/test_track_window.py.
+
+Cost and known limits: with ``track_window: false`` the rails and the track are modelled over
+the whole route, so the cost per step grows with the route length. The static equilibrium
+assembles a dense stiffness (unit columns of the force routine) and factorises it once: sparse
+LU of the vehicle and track-structure block, Cholesky of the Schur complement on the (densely
+coupled) rail and bridge modes (O(n_s n_d^2) rather than O(n^3)).
 """
 
 from __future__ import annotations
@@ -96,6 +126,10 @@ class SolverOptions(Strict):
     track_window: rails and track modelled on a window that travels with the train (module
         docstring, "Track window"), default true; false: the whole route at once (cost per step
         grows with the route). The spatial model always uses the whole route.
+    bridge_track: with the track window, the track structure on the bridge is modelled inside
+        the window only (``window``, default: outside it the track is the deck's superimposed
+        dead load, which the bridge mass includes; cost per step independent of the bridge
+        length) or over the whole bridge at all times (``whole``).
     approach_m: run of the front axle on the approach before the bridge (m), default 30;
         negative: the train starts with its front axle that far on the bridge.
     exit_m: run of the last axle beyond the bridge end (m), default 30.
@@ -120,6 +154,7 @@ class SolverOptions(Strict):
     rail_modes: int | None = Field(default=None, ge=1)
     rail_margin_m: float = Field(default=15.0, ge=0)
     track_window: bool = True
+    bridge_track: Literal["window", "whole"] = "window"
     approach_m: float = 30.0
     exit_m: float = Field(default=30.0, ge=0)
     irregularity_ramp_m: float = Field(default=10.0, ge=0)
@@ -256,26 +291,29 @@ def rail_line_point(s, i, Ng, qb, qbd, rl_ptr, rl_mode, rl_val):
 def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
     """Generalised forces on the explicit DOFs (f) and modal forces on the bridge (fb).
 
-    I: int arrays (sb_ptr, sb_col, bs_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, fold_j,
-       w_z, w_roll, w_side, ic, axes, lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, bs_col,
-       bb_ptr, bb_col); F: float arrays (sb_K, sb_C, bs_K, bs_C, fl_coef, bp_val, fold_s,
-       rail_w2, rail_c, w_y, w_x0, w_G, irr_L, irr_R, gvec, sc, lk_K, lk_C, rl_val, bb_K,
-       bb_C); sb/bs/bb: the track-deck elements condensed onto the bridge modes (build_system);
+    I: int arrays (sb_ptr, sb_col, pe_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, fold_j,
+       w_z, w_roll, w_side, ic, axes, lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, pe_mode,
+       bb_ptr, bb_col, pp_ptr, pp_pos, en_ptr, en_col, bb_act); F: float arrays (sb_K, sb_C,
+       e_k, e_c, fl_coef, bp_val, fold_s, rail_w2, rail_c, w_y, w_x0, w_G, irr_L, irr_R, gvec,
+       sc, lk_K, lk_C, rl_val, bb_K, bb_C, pe_val, en_val); sb/bb: the track-deck elements condensed
+       onto the bridge modes, pe/pp/e_k/e_c: those elements one by one (for bb), en: the
+       structure's static follow of the deck (entering DOFs), see build_system;
     W: work arrays (wp, wpd, Fp, bufA, bufB, wth, wc2, b1, b2, P, zr, zb: base line of the
     window [z_A, z_B, zd_A, zd_B] x side, then its reactions [R_A, R_B] x side); W2: (S_left,
     S_right) sine tables; V2: per-side wheel vectors; w_lr: (left wheel indices, right wheel
     indices); stats: running maxima [fastener force, structure displacement under fasteners]
     (updated when stats[2] > 0).
 
-    Track window (``win`` = [i0, N_route, d0, d1, p0, p1, ...]): the rails span the global
-    supports i0..i0+N-1; only the structure DOFs d0..d1-1 and the bridge points under the
-    fasteners p0..p1-1 are evaluated (the whole route when the window is off).
+    Track window (``win`` = [i0, N_route, d0, d1, p0, p1, e0, e1, ...]): the rails span the
+    global supports i0..i0+N-1; only the structure DOFs d0..d1-1 (with their deck elements
+    e0..e1-1, condensed in bb) and the bridge points under the fasteners p0..p1-1 are
+    evaluated (the whole route when the window is off).
     """
-    (sb_ptr, sb_col, bs_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, fold_j, w_z, w_roll,
-     w_side, ic, axes, lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, bs_col, bb_ptr,
-     bb_col) = I
-    (sb_K, sb_C, bs_K, bs_C, fl_coef, bp_val, fold_s, rail_w2, rail_c, w_y, w_x0, w_G,
-     irr_L, irr_R, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C) = F
+    (sb_ptr, sb_col, pe_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, fold_j, w_z, w_roll,
+     w_side, ic, axes, lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, pe_mode, bb_ptr, bb_col,
+     pp_ptr, pp_pos, en_ptr, en_col, bb_act) = I
+    (sb_K, sb_C, e_k, e_c, fl_coef, bp_val, fold_s, rail_w2, rail_c, w_y, w_x0, w_G,
+     irr_L, irr_R, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C, pe_val, en_val) = F
     wp, wpd, Fp, bufA, bufB, wth, wc2, b1, b2, P, zr, zb = W
     N = ic[0]
     nm = ic[1]
@@ -317,18 +355,19 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
             f[i] -= acc
     # spring-damper elements onto the bridge deck (track-bridge, eqs 32, 34), condensed onto
     # the bridge modes: structure side f_s -= K_sb q_b + C_sb q_b', bridge side
-    # f_b -= K_bs u + C_bs v + K_bb q_b + C_bb q_b'
+    # f_b -= K_sb^T u_s + C_sb^T v_s (structure DOFs in the window) + K_bb q_b + C_bb q_b'
     for i in range(d0, d1):
         acc = 0.0
+        ui = u[i]
+        vi = v[i]
         for j in range(sb_ptr[i], sb_ptr[i + 1]):
             m = sb_col[j]
             acc += sb_K[j] * qb[m] + sb_C[j] * qbd[m]
+            fb[m] -= sb_K[j] * ui + sb_C[j] * vi
         f[i] -= acc
-    for m in range(fb.shape[0]):
+    for r in range(bb_act[0]):
+        m = bb_act[1 + r]
         acc = 0.0
-        for j in range(bs_ptr[m], bs_ptr[m + 1]):
-            c = bs_col[j]
-            acc += bs_K[j] * u[c] + bs_C[j] * v[c]
         for j in range(bb_ptr[m], bb_ptr[m + 1]):
             n = bb_col[j]
             acc += bb_K[j] * qb[n] + bb_C[j] * qbd[n]
@@ -484,15 +523,47 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
 
 
 @njit(cache=True)
-def _shift_window(u, v, a, a_prev, qb, qbd, I, F, W):
+def deck_bb(e0, e1, pe_ptr, pe_mode, pe_val, e_k, e_c, pp_ptr, pp_pos, bb_K, bb_C, bb_act):
+    """K_bb, C_bb of the track-deck elements e0..e1-1 on the bridge modes: sum of
+    k_e (b phi_e)(b phi_e)^T (eqs 32-34), into the fixed CSR pattern (positions pp_pos);
+    bb_act = [count, modes touched...] (the rows the force routine visits)."""
+    for j in range(bb_K.shape[0]):
+        bb_K[j] = 0.0
+        bb_C[j] = 0.0
+    nmb = bb_act.shape[0] - 1
+    touched = np.zeros(nmb, dtype=np.bool_)
+    for e in range(e0, e1):
+        for ja in range(pe_ptr[e], pe_ptr[e + 1]):
+            touched[pe_mode[ja]] = True
+    cnt = 0
+    for m in range(nmb):
+        if touched[m]:
+            bb_act[1 + cnt] = m
+            cnt += 1
+    bb_act[0] = cnt
+    for e in range(e0, e1):
+        q = pp_ptr[e]
+        for ja in range(pe_ptr[e], pe_ptr[e + 1]):
+            for jb in range(pe_ptr[e], pe_ptr[e + 1]):
+                w = pe_val[ja] * pe_val[jb]
+                p = pp_pos[q]
+                bb_K[p] += e_k[e] * w
+                bb_C[p] += e_c[e] * w
+                q += 1
+
+
+@njit(cache=True)
+def _shift_window(u, v, a, a_prev, qb, qbd, qbdd, I, F, W):
     """Move the track window one support bay ahead (module docstring, "Track window").
 
     The rail state (u, v) is taken to the supports (DST-I), shifted by one bay, the entering
     support takes the rail-at-rest value of its fastener lower point, the new base line is
     subtracted and the result goes back to modal coordinates (inverse DST-I); the modal
     accelerations (a, a_prev) are shifted the same way (entering value 0). Exact for the
-    support values when n_modes = N; then the structure/deck ranges of the new position are
-    taken from the window table."""
+    support values when n_modes = N. The structure/deck ranges of the new position come from
+    the window table; structure DOFs entering the window start in the static follow of the deck
+    (displacement, velocity, acceleration: E q_b, E q_b', E q_b'') and the deck elements' K_bb
+    is re-summed when its element range changes."""
     fl_ptr, fl_dof, fl_bp = I[3], I[4], I[5]
     bp_ptr, bp_mode = I[6], I[7]
     ic = I[12]
@@ -551,8 +622,28 @@ def _shift_window(u, v, a, a_prev, qb, qbd, I, F, W):
                 x[ro + k] = bufB[k] * inv
     win[0] = i0 + 1
     r = i0 + 1
-    for j in range(4):
+    d1_old = win[3]
+    e0_old = win[6]
+    e1_old = win[7]
+    for j in range(6):
         win[2 + j] = win_tab[r, j]
+    en_ptr, en_col, en_val = I[25], I[26], F[22]
+    for i in range(d1_old, win[3]):
+        zu = 0.0
+        zv = 0.0
+        za_ = 0.0
+        for j in range(en_ptr[i], en_ptr[i + 1]):
+            m = en_col[j]
+            zu += en_val[j] * qb[m]
+            zv += en_val[j] * qbd[m]
+            za_ += en_val[j] * qbdd[m]
+        u[i] = zu
+        v[i] = zv
+        a[i] = za_
+        a_prev[i] = za_
+    if win[6] != e0_old or win[7] != e1_old:
+        deck_bb(win[6], win[7], I[2], I[20], F[21], F[2], F[3], I[23], I[24], F[19], F[20],
+                I[27])
 
 
 @njit(cache=True)
@@ -609,9 +700,9 @@ def _run_chunk(n0, n1, dt, u, v, a, a_prev, f, inv_m, qb, qbd, qbdd, qbp, qbdp, 
             a[i] = f[i] * inv_m[i]
         newmark_step(qb, qbd, qbdd, fb, nm_co)
         # track window: keep the front wheel at least `margin` from the window's front end
-        while (win[0] < win[6]
+        while (win[0] < win[8]
                and x_front0 + speed * t + margin > (win[0] + Nw + 1) * d_sup):
-            _shift_window(u, v, a, a_prev, qb, qbd, I, F, W)
+            _shift_window(u, v, a, a_prev, qb, qbd, qbdd, I, F, W)
         # records
         for k in range(nveh):
             rec_body[n, 2 * k] = a[veh_body[k, 0]]
@@ -732,27 +823,33 @@ class System:
     win0: np.ndarray = field(default=None)   # track window at t = 0 (I[16] moves in a run)
 
     def reset_window(self) -> None:
-        """Put the track window back to its position at t = 0."""
+        """Put the track window (and the deck elements' K_bb) back to their state at t = 0."""
         if self.win0 is not None:
-            self.I[16][:] = self.win0
+            I, F = self.I, self.F
+            I[16][:] = self.win0
+            deck_bb(I[16][6], I[16][7], I[2], I[20], F[21], F[2], F[3], I[23], I[24], F[19],
+                    F[20], I[27])
 
 
 def _window_table(S, Ng: int, N: int, d: float, struct_off: int, x_b0: float, x_b1: float,
-                  on_deck: bool, windowed: bool) -> np.ndarray:
-    """Rows [d0, d1, p0, p1] for every window position i0 = 0..Ng - N: the explicit DOFs of the
-    track structure (global indices) and the bridge points under the fasteners evaluated while
-    the rails span the global supports i0..i0+N-1 (module docstring, "Track window").
+                  whole_bridge: bool, windowed: bool, el_lo: np.ndarray, el_hi: np.ndarray
+                  ) -> np.ndarray:
+    """Rows [d0, d1, p0, p1, e0, e1] for every window position i0 = 0..Ng - N: the explicit
+    DOFs of the track structure (global indices), the bridge points under the fasteners and
+    the track-deck elements (lowest/highest DOF el_lo/el_hi) evaluated while the rails span the
+    global supports i0..i0+N-1 (module docstring, "Track window").
 
-    Evaluated: every structure DOF within the window (supports i0-1..i0+N) and, all the time,
-    the whole track structure on the bridge (``on_deck``: some structure DOF is tied to the
-    deck), so that the bridge always carries its track. Structure DOFs are numbered along the
-    track (ttb.track), so each set is one contiguous range."""
+    Evaluated: every structure DOF within the window (supports i0-1..i0+N) and, with
+    ``whole_bridge``, all the time the whole track structure on the bridge. Structure DOFs and
+    deck elements are numbered along the track (ttb.track), so each set is one contiguous
+    range."""
     nd = S.n_dof
+    n_el = len(el_lo)
     if not windowed:
         used = np.asarray(S.fast_bp, dtype=np.int64)
         used = used[used >= 0]
         p0, p1 = (int(used.min()), int(used.max()) + 1) if len(used) else (0, 0)
-        return np.array([[struct_off, struct_off + nd, p0, p1]], dtype=np.int64)
+        return np.array([[struct_off, struct_off + nd, p0, p1, 0, n_el]], dtype=np.int64)
     # x extent of every structure DOF: from the fasteners it carries, then through the
     # elements to the DOFs below (base plates, ballast blocks)
     xmin = np.full(nd, np.inf)
@@ -788,7 +885,7 @@ def _window_table(S, Ng: int, N: int, d: float, struct_off: int, x_b0: float, x_
     n_pos = Ng - N + 1
     i0 = np.arange(n_pos)
     xa, xb = i0 * d, (i0 + N + 1) * d
-    if on_deck:
+    if whole_bridge and n_el:
         xa, xb = np.minimum(xa, x_b0), np.maximum(xb, x_b1)
     eps = 1e-9 * d
     d0 = np.searchsorted(cummax, xa - eps, "left")
@@ -802,7 +899,15 @@ def _window_table(S, Ng: int, N: int, d: float, struct_off: int, x_b0: float, x_
     none = p1 <= 0
     p0[none] = 0
     p1[none] = 0
-    return np.stack([struct_off + d0, struct_off + d1, p0, p1], axis=1).astype(np.int64)
+    # deck elements whose DOFs lie in [d0, d1) (a cell enters and leaves as a whole)
+    g0, g1 = struct_off + d0, struct_off + d1
+    if n_el:
+        e0 = np.searchsorted(np.maximum.accumulate(el_hi), g0, "left")
+        e1 = np.maximum(np.searchsorted(np.minimum.accumulate(el_lo[::-1])[::-1], g1 - 1,
+                                        "right"), e0)
+    else:
+        e0 = e1 = np.zeros(n_pos, dtype=np.int64)
+    return np.stack([g0, g1, p0, p1, e0, e1], axis=1).astype(np.int64)
 
 
 def _train_layout(vehicles) -> tuple[list, np.ndarray, float]:
@@ -937,45 +1042,71 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
     lk_C = np.ascontiguousarray(A.data.imag)
     deck_el = [e for e in elems if e[1] >= 0]
     nmb = int(keep.sum())
-    if deck_el:
-        e_bp = np.array([e[1] for e in deck_el], dtype=np.int64)
-        e_b = np.array([e[2] for e in deck_el], dtype=float)
-        e_k = np.array([e[3] for e in deck_el], dtype=float)
-        e_c = np.array([e[4] for e in deck_el], dtype=float)
+    n_el = len(deck_el)
+    e_bp = np.array([e[1] for e in deck_el], dtype=np.int64)
+    e_b = np.array([e[2] for e in deck_el], dtype=float)
+    e_k = np.array([e[3] for e in deck_el], dtype=float)
+    e_c = np.array([e[4] for e in deck_el], dtype=float)
+    el_lo = np.array([min(j for j, _c in e[0]) for e in deck_el], dtype=np.int64)
+    el_hi = np.array([max(j for j, _c in e[0]) for e in deck_el], dtype=np.int64)
+    # b phi_p per element (rows of the bridge-point shapes, scaled)
+    pe_rows = [[(m, e_b[ie] * v_) for m, v_ in bp_rows[e_bp[ie]]] for ie in range(n_el)]
+    pe_ptr, pe_mode, pe_val = _csr(pe_rows)
+    if n_el:
         er, ec, ev = [], [], []
         for ie, (ent, *_rest) in enumerate(deck_el):
             for da, ca in ent:
                 er.append(ie)
                 ec.append(da)
                 ev.append(ca)
-        Em = sp.csr_matrix((ev, (er, ec)), shape=(len(deck_el), n_exp))
-        Pe = phi_bp[e_bp] * e_b[:, None]                 # b phi_p per element
-        Ksb = np.asarray(Em.T @ (e_k[:, None] * Pe))
-        Csb = np.asarray(Em.T @ (e_c[:, None] * Pe))
-        Kbb = Pe.T @ (e_k[:, None] * Pe)
-        Cbb = Pe.T @ (e_c[:, None] * Pe)
+        Em = sp.csr_matrix((ev, (er, ec)), shape=(n_el, n_exp))
+        Pe = sp.csr_matrix((pe_val, pe_mode, pe_ptr), shape=(n_el, nmb))
+        Ksb = (Em.T @ sp.diags(e_k) @ Pe).tocsr()
+        Csb = (Em.T @ sp.diags(e_c) @ Pe).tocsr()
+        pat = (abs(Pe).T @ abs(Pe)).tocsr()
     else:
-        Ksb = Csb = np.zeros((n_exp, nmb))
-        Kbb = Cbb = np.zeros((nmb, nmb))
-
-    def _pair_csr(Km, Cm):
-        tk = 1e-14 * max(np.abs(Km).max(initial=0.0), 1e-300)
-        tc = 1e-14 * max(np.abs(Cm).max(initial=0.0), 1e-300)
-        mask = (np.abs(Km) > tk) | (np.abs(Cm) > tc)
-        M = sp.csr_matrix(np.where(mask, Km + 1j * Cm, 0.0))
-        M.eliminate_zeros()
-        M.sort_indices()
-        return (M.indptr.astype(np.int64), M.indices.astype(np.int64),
-                np.ascontiguousarray(M.data.real), np.ascontiguousarray(M.data.imag))
-
-    sb_ptr, sb_col, sb_K, sb_C = _pair_csr(Ksb, Csb)
-    bs_ptr, bs_col, bs_K, bs_C = _pair_csr(Ksb.T, Csb.T)
-    bb_ptr, bb_col, bb_K, bb_C = _pair_csr(Kbb, Cbb)
+        Ksb = Csb = sp.csr_matrix((n_exp, nmb))
+        pat = sp.csr_matrix((nmb, nmb))
+    S_sb = (Ksb + 1j * Csb).tocsr()
+    S_sb.sort_indices()
+    sb_ptr = S_sb.indptr.astype(np.int64)
+    sb_col = S_sb.indices.astype(np.int64)
+    sb_K = np.ascontiguousarray(S_sb.data.real)
+    sb_C = np.ascontiguousarray(S_sb.data.imag)
+    pat.sort_indices()
+    bb_ptr = pat.indptr.astype(np.int64)
+    bb_col = pat.indices.astype(np.int64)
+    bb_K = np.zeros(len(bb_col))
+    bb_C = np.zeros(len(bb_col))
+    # positions in the bb pattern of every element's mode pairs
+    keys = np.repeat(np.arange(nmb, dtype=np.int64), np.diff(bb_ptr)) * nmb + bb_col
+    cnt = np.diff(pe_ptr)
+    pp_ptr = np.zeros(n_el + 1, dtype=np.int64)
+    pp_ptr[1:] = np.cumsum(cnt * cnt)
+    pp_pos = np.zeros(pp_ptr[-1], dtype=np.int64)
+    for ie in range(n_el):
+        ms = pe_mode[pe_ptr[ie]:pe_ptr[ie + 1]]
+        kk = (ms[:, None] * nmb + ms[None, :]).ravel()
+        pp_pos[pp_ptr[ie]:pp_ptr[ie + 1]] = np.searchsorted(keys, kk)
     fl_ptr, fl_dof, fl_coef = _csr([[(struct_off + j, c) for j, c in ent]
                                     for ent in S.fast_entries])
     fl_bp = np.array(S.fast_bp, dtype=np.int64)
-    deck_dofs = np.flatnonzero(np.diff(sb_ptr) > 0)
-    win_tab = _window_table(S, Ng, N, d, struct_off, x_b0, x_b1, len(deck_dofs) > 0, windowed)
+    whole_bridge = opt.bridge_track == "whole"
+    win_tab = _window_table(S, Ng, N, d, struct_off, x_b0, x_b1, whole_bridge, windowed, el_lo,
+                            el_hi)
+    # structure DOFs entering the window on the bridge start in the static follow of the deck:
+    # E = -K_ss^-1 K_sb over the structure (its own springs, no rails)
+    en = sp.csr_matrix((n_exp, nmb))
+    if windowed and not whole_bridge and n_el and S.n_dof:
+        Kss = A.real[struct_off:, struct_off:].tocsc()
+        rhs = -Ksb[struct_off:].toarray()
+        Es = scipy.sparse.linalg.splu(Kss).solve(rhs)
+        Es[np.abs(Es) < 1e-12 * max(np.abs(Es).max(), 1e-300)] = 0.0
+        en = sp.vstack([sp.csr_matrix((struct_off, nmb)), sp.csr_matrix(Es)]).tocsr()
+    en.sort_indices()
+    en_ptr = en.indptr.astype(np.int64)
+    en_col = en.indices.astype(np.int64)
+    en_val = np.ascontiguousarray(en.data, dtype=float)
     # deck under the rails at every support on the bridge (base line of the track window)
     yr = float(track.rail_half_distance.value)
     xs_sup = np.arange(1, Ng + 1) * d
@@ -998,6 +1129,9 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
     i_start = min(max(int(math.ceil((x_lead + wm) / d - 1e-9)) - (N + 1), 0), len(win_tab) - 1)
     win = np.array([i_start, Ng, *win_tab[i_start], len(win_tab) - 1, int(windowed)],
                    dtype=np.int64)
+    bb_act = np.zeros(nmb + 1, dtype=np.int64)
+    deck_bb(win[6], win[7], pe_ptr, pe_mode, pe_val, e_k, e_c, pp_ptr, pp_pos, bb_K, bb_C,
+            bb_act)
     # DOFs outside the window at t = 0 stay at rest and out of the static problem
     active[struct_off:win[2]] = False
     active[win[3]:] = False
@@ -1036,16 +1170,16 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
     nw = len(wheel_rows)
     sc = np.array([rails.scale, kf, cf, float(speed_ms), dx, Lr, d, wm, x_lead])
     ic = np.array([N, nm, rail_off, nw], dtype=np.int64)
-    I = (sb_ptr, sb_col, bs_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, rails.fold_j,
+    I = (sb_ptr, sb_col, pe_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, rails.fold_j,
          np.array([w["z"] for w in wheel_rows], dtype=np.int64),
          np.array([w["roll"] for w in wheel_rows], dtype=np.int64),
          np.array([w["side"] for w in wheel_rows], dtype=np.int64), ic,
-         np.zeros(1, dtype=np.int64), lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, bs_col,
-         bb_ptr, bb_col)
-    F = (sb_K, sb_C, bs_K, bs_C, fl_coef, bp_val, rails.fold_s.astype(float),
+         np.zeros(1, dtype=np.int64), lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, pe_mode,
+         bb_ptr, bb_col, pp_ptr, pp_pos, en_ptr, en_col, bb_act)
+    F = (sb_K, sb_C, e_k, e_c, fl_coef, bp_val, rails.fold_s.astype(float),
          rails.omega**2, rail_c, np.array([w["y"] for w in wheel_rows]),
          np.array([w["x0"] for w in wheel_rows]), np.array([w["G"] for w in wheel_rows]),
-         zL, zR, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C)
+         zL, zR, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C, pe_val, en_val)
     W = (np.zeros(nbp), np.zeros(nbp), np.zeros(nbp), np.zeros(N), np.zeros(N), np.zeros(nw),
          np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(12))
     wl = np.array([i for i, w in enumerate(wheel_rows) if w["side"] == 0], dtype=np.int64)

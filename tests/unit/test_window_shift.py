@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+import scipy.sparse
 
 from ttb import library
 from ttb.config import ConfigError
@@ -60,7 +61,7 @@ def test_shift_keeps_the_rail_at_the_supports(track):
     # move the window onto the bridge first (base line ends on the deck)
     target = int(round(sys_.geo.x_bridge0 / sys_.geo.spacing_m)) - sys_.rails.n_supports // 2
     win[0] = max(target, 1)
-    win[2:6] = sys_.I[17][win[0]]
+    win[2:8] = sys_.I[17][win[0]]
     i0, Ng = int(win[0]), int(win[1])
     N = sys_.rails.n_supports
     before = [_rail_at_supports(sys_, u, qb, s) for s in (0, 1)]
@@ -68,9 +69,17 @@ def test_shift_keeps_the_rail_at_the_supports(track):
     I, F = sys_.I, sys_.F
     entering = [lower_point(s, i0 + N, Ng, u, v, qb, qbd, I[3], I[4], F[4], I[5], I[6], I[7],
                             F[5]) for s in (0, 1)]
-    _shift_window(u, v, a, ap, qb, qbd, sys_.I, sys_.F, sys_.W)
+    qbdd = rng.normal(size=nb)
+    d1_old = int(win[3])
+    _shift_window(u, v, a, ap, qb, qbd, qbdd, sys_.I, sys_.F, sys_.W)
     assert int(win[0]) == i0 + 1
-    assert list(win[2:6]) == list(sys_.I[17][i0 + 1])
+    assert list(win[2:8]) == list(sys_.I[17][i0 + 1])
+    # structure DOFs entering the window start in the static follow of the deck (E q_b ...)
+    en = scipy.sparse.csr_matrix((sys_.F[22], sys_.I[26], sys_.I[25]), shape=(n, nb))
+    new = slice(d1_old, int(win[3]))
+    for x, q in ((u, qb), (v, qbd), (a, qbdd), (ap, qbdd)):
+        assert np.array_equal(x[new], (en @ q)[new]) or np.allclose(x[new], (en @ q)[new],
+                                                                    rtol=1e-12, atol=0)
     for s in (0, 1):
         after = _rail_at_supports(sys_, u, qb, s)
         after_v = _rail_at_supports(sys_, v, qbd, s)
@@ -118,3 +127,19 @@ def test_more_modes_than_window_supports_is_refused():
         _system(rail_modes=s.rails.n_supports + 1)
     whole, _ = _system(track_window=False, rail_modes=s.rails.n_supports + 1)
     assert whole.rails.n_modes == s.rails.n_supports + 1
+
+
+@pytest.mark.parametrize("track", ["slab_crts2", "ballasted_zhai"])
+def test_entering_structure_follows_the_deck_statically(track):
+    """E (build_system) is the static response of the track structure (its own springs, no
+    rails) to a deck displacement: K_ss E + K_sb = 0, to round-off and the 1e-12 pruning."""
+    sys_, _ = _system(track)
+    n = sys_.n_exp
+    nb = len(sys_.bridge_omega)
+    so = sys_.struct_off
+    lk = scipy.sparse.csr_matrix((sys_.F[16], sys_.I[15], sys_.I[14]), shape=(n, n))
+    ksb = scipy.sparse.csr_matrix((sys_.F[0], sys_.I[1], sys_.I[0]), shape=(n, nb))
+    en = scipy.sparse.csr_matrix((sys_.F[22], sys_.I[26], sys_.I[25]), shape=(n, nb))
+    assert en.nnz > 0
+    res = (lk[so:, so:] @ en[so:] + ksb[so:]).toarray()
+    assert np.abs(res).max() <= 1e-8 * np.abs(ksb.toarray()).max()
