@@ -7,7 +7,8 @@
 R1: 8-car high-speed train (ice3_8car), 10 x 32 m simply supported box girders (box32_chn with 10
 spans), CRTS II slab track, 350 km/h, German low-interference irregularity, dt = 1e-4 s.
 Targets: <= 15 s wall on one core after warm-up (numba compiled and cached), fitted exponent of
-wall time vs route length <= 1.1 over 2, 5, 10, 20 spans; Manchester-like coach on one 50 m span
+wall time vs route length (the distance the front axle runs: approach + bridge + exit + train;
+medians of three runs) <= 1.1 over 2, 5, 10, 20 spans; Manchester-like coach on one 50 m span
 (xia2003_50m) at 120 km/h <= 0.5 s. Ballasted: ICE3 on 3 x 32 m with the ballasted track at
 300 km/h (about 6 200 DOFs; a case whose set-up -- stiffness, static equilibrium, stability
 estimate -- is a large part of the run).
@@ -69,8 +70,14 @@ def main(which):
     if which in ("all", "scaling"):
         rows = []
         for n in (2, 5, 10, 20):
-            w, ex = run(_case("box32_chn", "ice3_8car", 350, n_spans=n), f"R1 {n} spans")
-            rows.append((ex["route_length_m"], w, ex["kernel_wall_s"]))
+            reps = [run(_case("box32_chn", "ice3_8car", 350, n_spans=n), f"R1 {n} spans run {r}")
+                    for r in range(1, 4)]
+            w = float(np.median([r[0] for r in reps]))
+            loop = float(np.median([r[1]["kernel_wall_s"] for r in reps]))
+            ex = reps[0][1]
+            print(f"R1 {n} spans (median of 3)      wall {w:7.2f} s  loop {loop:7.2f} s  route "
+                  f"{ex['route_length_m']:7.1f} m", flush=True)
+            rows.append((ex["route_length_m"], w, loop))
         L = np.log([r[0] for r in rows])
         for j, name in ((1, "wall"), (2, "loop")):
             p = np.polyfit(L, np.log([r[j] for r in rows]), 1)
