@@ -118,8 +118,9 @@ class SolverOptions(Strict):
     dt_s: time step (s); None -> min(dt_max_s, dt_safety x stability limit) (module docstring).
     dt_max_s: upper bound of the default time step (s), default 1e-4 (parameters.md §5.2).
     dt_safety: fraction of the stability limit used by the default step, default 0.8.
-    rail_modes: sine modes per rail; None -> one per support bay (= number of supports N);
-        at most 2N + 1.
+    rail_modes: sine modes per rail; None -> one per support bay (= number of supports N of
+        the rail model: the track window's, or the whole route's); at most N with the track
+        window, 2N + 1 without.
     rail_margin_m: rail length kept beyond the outermost wheels at any time (m), on the whole
         route and in the track window, default 15 (window vs whole route: indices within 0.8 %
         on four reference cases, tests/validation/test_track_window.py).
