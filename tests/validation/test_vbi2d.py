@@ -20,8 +20,11 @@ Reduction of the coupled model to the 1-DOF sprung mass (why it is equivalent):
   (secondary, primary, Hertz at the static load, rail on fasteners -- Winkler estimate) equals
   k_V, and the secondary damper carries c_V;
 * the track is a rail on very stiff fasteners (1e9 N/m at 0.125 m) bolted directly to the deck
-  (double-block type), so rail and deck move together: the rails' mass (2 x 60 kg/m) is taken
-  off the girder's mass so that rails + girder carry m_B. The rail's bending stiffness is kept
+  (double-block type), so rail and deck move together. On the whole route the rails are
+  explicit beams riding on the deck, so their mass (2 x 60 kg/m) is taken off the girder's mass
+  so that rails + girder carry m_B; with the track window (default) the rails model only the
+  motion relative to the window's base line and their deck-following mass is the girder's own
+  (ttb.solver "Track window"), so the girder carries m_B. Both are run. The rail's bending stiffness is kept
   low (1e5 N m^2): a continuous rail bent over the abutments (deck end slope) stiffens the
   system by about EI_r beta theta^2 -- 0.6 % on f_1 with a real rail (6.4e6 N m^2), 0.03 % here;
 * the beam is the bridge module's FE model (40 elements) with vertical modes up to 400 Hz (the
@@ -70,17 +73,17 @@ def _series_secondary():
     return k_sec / 4.0
 
 
-def _run(case):
+def _run(case, track_window=True):
     c_v, ramp, ref_w, ref_t = REF[case]
     veh = vehicle(Mc=MV - 2 * MT - 4 * MW, Mt=MT, Mw=MW, Kpz=KPZ, Cpz=0.0,
                   Ksz=_series_secondary(), Csz=c_v / 4.0, Lc=1e-3, Lt=1e-3, Icy=10.0, Icx=10.0,
                   Ity=0.05, Itx=MT, Iwx=MW)
-    br = beam(L, 3.5e10, EI / 3.5e10, MB - 2 * M_R)
+    br = beam(L, 3.5e10, EI / 3.5e10, MB if track_window else MB - 2 * M_R)
     tr = direct_track(EI_R, M_R, KF, 0.0, D_F, k_sub=1e10, bed=50.0)
     opt = SolverOptions(rail_margin_m=5.0, approach_m=0.0, exit_m=0.0, irregularity_ramp_m=0.0,
                         bridge_f_max_hz=400.0, bridge_elements_per_span=40,
                         bridge_mode_kinds=["vertical"], contact_G=G_CONTACT,
-                        dt_s=1e-5 if c_v > 0 else 2e-5)
+                        dt_s=1e-5 if c_v > 0 else 2e-5, track_window=track_window)
 
     def profile(x):
         if not ramp:
@@ -89,6 +92,7 @@ def _run(case):
         return -h, -h
 
     sys_ = build_system(br, [(veh, 2e-3)], tr, V, opt, extra_profile=profile)
+    assert sys_.geo.track_window == track_window
     res = run_system(sys_, opt, duration_s=1.0)
     h = history_frame(res, ["w_mid_span1"])
     w = -h["w_mid_span1"].to_numpy()  # upward positive as in the reference
@@ -96,9 +100,10 @@ def _run(case):
     return w[i], h["t_s"].to_numpy()[i], ref_w, ref_t
 
 
+@pytest.mark.parametrize("track_window", [True, False])
 @pytest.mark.parametrize("case", list(REF))
-def test_vbi2d_sprung_mass(case):
-    w_min, t_min, ref_w, ref_t = _run(case)
+def test_vbi2d_sprung_mass(case, track_window):
+    w_min, t_min, ref_w, ref_t = _run(case, track_window)
     err = abs(w_min / ref_w - 1.0)
     print(f"{case}: min {w_min:.6e} m at {t_min:.4f} s; ref {ref_w:.6e} at {ref_t}; "
           f"err {100 * err:.3f} %, dt {1000 * (t_min - ref_t):.2f} ms")
