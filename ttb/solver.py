@@ -294,11 +294,12 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
 
     I: int arrays (sb_ptr, sb_col, pe_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, fold_j,
        w_z, w_roll, w_side, ic, axes, lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, pe_mode,
-       bb_ptr, bb_col, pp_ptr, pp_pos, en_ptr, en_col, bb_act); F: float arrays (sb_K, sb_C,
-       e_k, e_c, fl_coef, bp_val, fold_s, rail_w2, rail_c, w_y, w_x0, w_G, irr_L, irr_R, gvec,
-       sc, lk_K, lk_C, rl_val, bb_K, bb_C, pe_val, en_val); sb/bb: the track-deck elements condensed
-       onto the bridge modes, pe/pp/e_k/e_c: those elements one by one (for bb), en: the
-       structure's static follow of the deck (entering DOFs), see build_system;
+       bb_ptr, bb_col, pp_ptr, pp_pos, en_ptr, en_col, bb_act, bs_ptr, bs_col, bs_rng); F: float
+       arrays (sb_K, sb_C, e_k, e_c, fl_coef, bp_val, fold_s, rail_w2, rail_c, w_y, w_x0, w_G,
+       irr_L, irr_R, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C, pe_val, en_val, bs_K, bs_C);
+       sb/bb: the track-deck elements condensed onto the bridge modes, bs: K_sb by mode with
+       bs_rng its entries on the window's DOFs, pe/pp/e_k/e_c: those elements one by one (for
+       bb), en: the structure's static follow of the deck (entering DOFs), see build_system;
     W: work arrays (wp, wpd, Fp, bufA, bufB, wth, wc2, b1, b2, P, zr, zb: base line of the
     window [z_A, z_B, zd_A, zd_B] x side, then its reactions [R_A, R_B] x side); W2: (S_left,
     S_right) sine tables; V2: per-side wheel vectors; w_lr: (left wheel indices, right wheel
@@ -312,9 +313,9 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
     """
     (sb_ptr, sb_col, pe_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, fold_j, w_z, w_roll,
      w_side, ic, axes, lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, pe_mode, bb_ptr, bb_col,
-     pp_ptr, pp_pos, en_ptr, en_col, bb_act) = I
+     pp_ptr, pp_pos, en_ptr, en_col, bb_act, bs_ptr, bs_col, bs_rng) = I
     (sb_K, sb_C, e_k, e_c, fl_coef, bp_val, fold_s, rail_w2, rail_c, w_y, w_x0, w_G,
-     irr_L, irr_R, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C, pe_val, en_val) = F
+     irr_L, irr_R, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C, pe_val, en_val, bs_K, bs_C) = F
     wp, wpd, Fp, bufA, bufB, wth, wc2, b1, b2, P, zr, zb = W
     N = ic[0]
     nm = ic[1]
@@ -356,19 +357,19 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
             f[i] -= acc
     # spring-damper elements onto the bridge deck (track-bridge, eqs 32, 34), condensed onto
     # the bridge modes: structure side f_s -= K_sb q_b + C_sb q_b', bridge side
-    # f_b -= K_sb^T u_s + C_sb^T v_s (structure DOFs in the window) + K_bb q_b + C_bb q_b'
+    # f_b -= K_bs u_s + C_bs v_s (structure DOFs in the window) + K_bb q_b + C_bb q_b'
     for i in range(d0, d1):
         acc = 0.0
-        ui = u[i]
-        vi = v[i]
         for j in range(sb_ptr[i], sb_ptr[i + 1]):
             m = sb_col[j]
             acc += sb_K[j] * qb[m] + sb_C[j] * qbd[m]
-            fb[m] -= sb_K[j] * ui + sb_C[j] * vi
         f[i] -= acc
     for r in range(bb_act[0]):
         m = bb_act[1 + r]
         acc = 0.0
+        for j in range(bs_rng[2 * m], bs_rng[2 * m + 1]):
+            c = bs_col[j]
+            acc += bs_K[j] * u[c] + bs_C[j] * v[c]
         for j in range(bb_ptr[m], bb_ptr[m + 1]):
             n = bb_col[j]
             acc += bb_K[j] * qb[n] + bb_C[j] * qbd[n]
@@ -524,6 +525,16 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
 
 
 @njit(cache=True)
+def deck_bs_range(d0, d1, bs_ptr, bs_col, bs_rng):
+    """Entries of each mode's row of K_bs (columns sorted) on the structure DOFs d0..d1-1."""
+    for m in range(bs_ptr.shape[0] - 1):
+        a = bs_ptr[m]
+        b = bs_ptr[m + 1]
+        bs_rng[2 * m] = a + np.searchsorted(bs_col[a:b], d0)
+        bs_rng[2 * m + 1] = a + np.searchsorted(bs_col[a:b], d1)
+
+
+@njit(cache=True)
 def deck_bb(e0, e1, pe_ptr, pe_mode, pe_val, e_k, e_c, pp_ptr, pp_pos, bb_K, bb_C, bb_act):
     """K_bb, C_bb of the track-deck elements e0..e1-1 on the bridge modes: sum of
     k_e (b phi_e)(b phi_e)^T (eqs 32-34), into the fixed CSR pattern (positions pp_pos);
@@ -645,6 +656,7 @@ def _shift_window(u, v, a, a_prev, qb, qbd, qbdd, I, F, W):
     if win[6] != e0_old or win[7] != e1_old:
         deck_bb(win[6], win[7], I[2], I[20], F[21], F[2], F[3], I[23], I[24], F[19], F[20],
                 I[27])
+        deck_bs_range(win[2], win[3], I[28], I[29], I[30])
 
 
 @njit(cache=True)
@@ -830,6 +842,7 @@ class System:
             I[16][:] = self.win0
             deck_bb(I[16][6], I[16][7], I[2], I[20], F[21], F[2], F[3], I[23], I[24], F[19],
                     F[20], I[27])
+            deck_bs_range(I[16][2], I[16][3], I[28], I[29], I[30])
 
 
 def _window_table(S, Ng: int, N: int, d: float, struct_off: int, x_b0: float, x_b1: float,
@@ -1074,6 +1087,13 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
     sb_col = S_sb.indices.astype(np.int64)
     sb_K = np.ascontiguousarray(S_sb.data.real)
     sb_C = np.ascontiguousarray(S_sb.data.imag)
+    S_bs = S_sb.T.tocsr()                              # the same, by mode (K_bs = K_sb^T)
+    S_bs.sort_indices()
+    bs_ptr = S_bs.indptr.astype(np.int64)
+    bs_col = S_bs.indices.astype(np.int64)
+    bs_K = np.ascontiguousarray(S_bs.data.real)
+    bs_C = np.ascontiguousarray(S_bs.data.imag)
+    bs_rng = np.zeros(2 * nmb, dtype=np.int64)
     pat.sort_indices()
     bb_ptr = pat.indptr.astype(np.int64)
     bb_col = pat.indices.astype(np.int64)
@@ -1133,6 +1153,7 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
     bb_act = np.zeros(nmb + 1, dtype=np.int64)
     deck_bb(win[6], win[7], pe_ptr, pe_mode, pe_val, e_k, e_c, pp_ptr, pp_pos, bb_K, bb_C,
             bb_act)
+    deck_bs_range(win[2], win[3], bs_ptr, bs_col, bs_rng)
     # DOFs outside the window at t = 0 stay at rest and out of the static problem
     active[struct_off:win[2]] = False
     active[win[3]:] = False
@@ -1176,11 +1197,11 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
          np.array([w["roll"] for w in wheel_rows], dtype=np.int64),
          np.array([w["side"] for w in wheel_rows], dtype=np.int64), ic,
          np.zeros(1, dtype=np.int64), lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, pe_mode,
-         bb_ptr, bb_col, pp_ptr, pp_pos, en_ptr, en_col, bb_act)
+         bb_ptr, bb_col, pp_ptr, pp_pos, en_ptr, en_col, bb_act, bs_ptr, bs_col, bs_rng)
     F = (sb_K, sb_C, e_k, e_c, fl_coef, bp_val, rails.fold_s.astype(float),
          rails.omega**2, rail_c, np.array([w["y"] for w in wheel_rows]),
          np.array([w["x0"] for w in wheel_rows]), np.array([w["G"] for w in wheel_rows]),
-         zL, zR, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C, pe_val, en_val)
+         zL, zR, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C, pe_val, en_val, bs_K, bs_C)
     W = (np.zeros(nbp), np.zeros(nbp), np.zeros(nbp), np.zeros(N), np.zeros(N), np.zeros(nw),
          np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(12))
     wl = np.array([i for i, w in enumerate(wheel_rows) if w["side"] == 0], dtype=np.int64)
