@@ -122,8 +122,9 @@ class SolverOptions(Strict):
         the rail model: the track window's, or the whole route's); at most N with the track
         window, 2N + 1 without.
     rail_margin_m: rail length kept beyond the outermost wheels at any time (m), on the whole
-        route and in the track window, default 15 (window vs whole route: indices within 0.8 %
-        on four reference cases, tests/validation/test_track_window.py).
+        route and in the track window, default 15 (window with bridge_track whole against the
+        whole route: indices within 1.3 % on six benchmark cases, within 0.17 % in
+        tests/validation/test_track_window.py).
     track_window: rails and track modelled on a window that travels with the train (module
         docstring, "Track window"), default true; false: the whole route at once (cost per step
         grows with the route). The spatial model always uses the whole route.
