@@ -257,19 +257,15 @@ def lower_point(s, i, Ng, u, v, qb, qbd, fl_ptr, fl_dof, fl_coef, fl_bp, bp_ptr,
     """Displacement and velocity of the fastener lower point of side s at the global support i
     (of Ng): its structure DOFs plus, where it sits on the deck, the bridge point evaluated
     from the modal state; (0, 0) for a support outside the route (beyond the rail ends)."""
-    z = 0.0
-    zd = 0.0
     if i < 0 or i >= Ng:
-        return z, zd
+        return 0.0, 0.0
     idx = s * Ng + i
-    for j in range(fl_ptr[idx], fl_ptr[idx + 1]):
-        z += fl_coef[j] * u[fl_dof[j]]
-        zd += fl_coef[j] * v[fl_dof[j]]
+    z, zd = csr_row_dot(fl_ptr, fl_dof, fl_coef, idx, u, v)
     bp = fl_bp[idx]
     if bp >= 0:
-        for j in range(bp_ptr[bp], bp_ptr[bp + 1]):
-            z += bp_val[j] * qb[bp_mode[j]]
-            zd += bp_val[j] * qbd[bp_mode[j]]
+        zb_, zdb_ = csr_row_dot(bp_ptr, bp_mode, bp_val, bp, qb, qbd)
+        z += zb_
+        zd += zdb_
     return z, zd
 
 
@@ -278,15 +274,31 @@ def rail_line_point(s, i, Ng, qb, qbd, rl_ptr, rl_mode, rl_val):
     """Deck displacement and velocity under rail s at the global support i (of Ng): bridge mode
     shapes on the rail line (CSR rows rl_*, index s * Ng + i); (0, 0) off the bridge and beyond
     the route."""
-    z = 0.0
-    zd = 0.0
     if i < 0 or i >= Ng:
-        return z, zd
-    idx = s * Ng + i
-    for j in range(rl_ptr[idx], rl_ptr[idx + 1]):
-        z += rl_val[j] * qb[rl_mode[j]]
-        zd += rl_val[j] * qbd[rl_mode[j]]
-    return z, zd
+        return 0.0, 0.0
+    return csr_row_dot(rl_ptr, rl_mode, rl_val, s * Ng + i, qb, qbd)
+
+
+@njit(cache=True)
+def kc_rows_sub(ptr, col, K, C, x, xd, f, i0, i1):
+    """f[i] -= K[i] . x + C[i] . xd for the rows i0..i1-1 of two CSR matrices of one pattern."""
+    for i in range(i0, i1):
+        acc = 0.0
+        for j in range(ptr[i], ptr[i + 1]):
+            c = col[j]
+            acc += K[j] * x[c] + C[j] * xd[c]
+        f[i] -= acc
+
+
+@njit(cache=True)
+def csr_row_dot(ptr, col, val, r, x, xd):
+    """(row r of a CSR matrix) . x and . xd."""
+    a = 0.0
+    b = 0.0
+    for j in range(ptr[r], ptr[r + 1]):
+        a += val[j] * x[col[j]]
+        b += val[j] * xd[col[j]]
+    return a, b
 
 
 @njit(cache=True)
@@ -347,24 +359,12 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
     gather_points(bp_ptr, bp_mode, bp_val, qb, qbd, wp, wpd, Fp, p0, p1)
     # linear spring-damper elements not touching the bridge, assembled: f -= K u + C v (CSR);
     # rows of the vehicles and rails, then of the structure DOFs in the window
-    for r in range(2):
-        ra = 0 if r == 0 else d0
-        rb = soff if r == 0 else d1
-        for i in range(ra, rb):
-            acc = 0.0
-            for j in range(lk_ptr[i], lk_ptr[i + 1]):
-                c = lk_col[j]
-                acc += lk_K[j] * u[c] + lk_C[j] * v[c]
-            f[i] -= acc
+    kc_rows_sub(lk_ptr, lk_col, lk_K, lk_C, u, v, f, 0, soff)
+    kc_rows_sub(lk_ptr, lk_col, lk_K, lk_C, u, v, f, d0, d1)
     # spring-damper elements onto the bridge deck (track-bridge, eqs 32, 34), condensed onto
     # the bridge modes: structure side f_s -= K_sb q_b + C_sb q_b', bridge side
     # f_b -= K_bs u_s + C_bs v_s (structure DOFs in the window) + K_bb q_b + C_bb q_b'
-    for i in range(d0, d1):
-        acc = 0.0
-        for j in range(sb_ptr[i], sb_ptr[i + 1]):
-            m = sb_col[j]
-            acc += sb_K[j] * qb[m] + sb_C[j] * qbd[m]
-        f[i] -= acc
+    kc_rows_sub(sb_ptr, sb_col, sb_K, sb_C, qb, qbd, f, d0, d1)
     for r in range(bb_act[0]):
         m = bb_act[1 + r]
         acc = 0.0

@@ -24,9 +24,10 @@ Reduction of the coupled model to the 1-DOF sprung mass (why it is equivalent):
   explicit beams riding on the deck, so their mass (2 x 60 kg/m) is taken off the girder's mass
   so that rails + girder carry m_B; with the track window (default) the rails model only the
   motion relative to the window's base line and their deck-following mass is the girder's own
-  (ttb.solver "Track window"), so the girder carries m_B. Both are run. The rail's bending stiffness is kept
-  low (1e5 N m^2): a continuous rail bent over the abutments (deck end slope) stiffens the
-  system by about EI_r beta theta^2 -- 0.6 % on f_1 with a real rail (6.4e6 N m^2), 0.03 % here;
+  (ttb.solver "Track window"), so the girder carries m_B. Both are run. The rail's bending
+  stiffness is kept low (1e5 N m^2): a continuous rail bent over the abutments (deck end
+  slope) stiffens the system by about EI_r beta theta^2 -- 0.6 % on f_1 with a real rail
+  (6.4e6 N m^2), 0.03 % here;
 * the beam is the bridge module's FE model (40 elements) with vertical modes up to 400 Hz (the
   reference uses 100 modes; the mid-span deflection converges as 1/j^4).
 
