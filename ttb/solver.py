@@ -123,8 +123,8 @@ class SolverOptions(Strict):
         window, 2N + 1 without.
     rail_margin_m: rail length kept beyond the outermost wheels at any time (m), on the whole
         route and in the track window, default 15 (window with bridge_track whole against the
-        whole route: indices within 1.3 % on six benchmark cases, within 0.17 % in
-        tests/validation/test_track_window.py).
+        whole route: indices within 1.3 % on six benchmark cases -- phi_dyn = impact factor - 1,
+        a small difference, 1.5 % -- and within 0.17 % in tests/validation/test_track_window.py).
     track_window: rails and track modelled on a window that travels with the train (module
         docstring, "Track window"), default true; false: the whole route at once (cost per step
         grows with the route). The spatial model always uses the whole route.
@@ -230,16 +230,12 @@ def gather_points(ptr, mode, val, qb, qbd, w, wd, F, p0, p1):
 
 
 @njit(cache=True)
-def element_forces(ptr, dof, coef, bp_of, bpc, k, c, u, v, w, wd, f, F, e0, e1):
-    """Linear spring-dampers e0..e1-1 on a linear combination of DOFs (CSR ptr/dof/coef) plus,
-    where ``bp_of[e] >= 0``, a bridge point (coefficient bpc): forces subtracted from f and, on
-    the bridge side, from the point forces F (eqs 32-34)."""
-    for e in range(e0, e1):
-        ee = 0.0
-        ed = 0.0
-        for j in range(ptr[e], ptr[e + 1]):
-            ee += coef[j] * u[dof[j]]
-            ed += coef[j] * v[dof[j]]
+def element_forces(ptr, dof, coef, bp_of, bpc, k, c, u, v, w, wd, f, F):
+    """Linear spring-dampers on a linear combination of DOFs (CSR ptr/dof/coef) plus, where
+    ``bp_of[e] >= 0``, a bridge point (coefficient bpc): forces subtracted from f and, on the
+    bridge side, from the point forces F (eqs 32-34)."""
+    for e in range(ptr.shape[0] - 1):
+        ee, ed = csr_row_dot(ptr, dof, coef, e, u, v)
         bp = bp_of[e]
         if bp >= 0:
             ee += bpc[e] * w[bp]
@@ -403,11 +399,7 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
         for i in range(N):
             idx = s * Ng + i0 + i
             fr = (i + 1.0) / (N + 1.0)
-            zl = 0.0
-            vl = 0.0
-            for j in range(fl_ptr[idx], fl_ptr[idx + 1]):
-                zl += fl_coef[j] * u[fl_dof[j]]
-                vl += fl_coef[j] * v[fl_dof[j]]
+            zl, vl = csr_row_dot(fl_ptr, fl_dof, fl_coef, idx, u, v)
             bp = fl_bp[idx]
             if bp >= 0:
                 zl += wp[bp]
@@ -795,7 +787,6 @@ class Geometry:
     x_front0: float
     train_length_m: float
     duration_s: float
-    route_rail_length_m: float = 0.0   # rail coordinates of the whole route (m)
     n_supports_route: int = 0          # supports of the whole route
     route_length_m: float = 0.0        # distance run by the front axle (m)
     track_window: bool = False         # rails on a travelling window (rail_length_m, n_supports)
@@ -968,14 +959,14 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
     windowed = False
     N = Ng
     if opt.track_window:
-        wm = opt.rail_margin_m
-        nw1 = scipy.fft.next_fast_len(int(math.ceil((train_len + 2 * wm + 2 * d) / d)) + 1)
+        nw1 = scipy.fft.next_fast_len(
+            int(math.ceil((train_len + 2 * opt.rail_margin_m + 2 * d) / d)) + 1)
         if nw1 - 1 < Ng:
             windowed = True
             N = nw1 - 1
     Lr = (N + 1) * d                 # length of the rail model
     geo = Geometry(Lr, d, N, x_b0, x_b1, x_front0, train_len, duration,
-                   route_rail_length_m=L, n_supports_route=Ng,
+                   n_supports_route=Ng,
                    route_length_m=x_front_end - x_front0, track_window=windowed)
 
     nm = opt.rail_modes if opt.rail_modes is not None else N
@@ -1147,8 +1138,8 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
     rl_ptr, rl_mode, rl_val = _csr(rl_rows)
     # first window position: the front wheel at least the window margin from its front end
     x_lead = max((w["x0"] for w in wheel_rows), default=0.0)
-    wm = opt.rail_margin_m
-    i_start = min(max(int(math.ceil((x_lead + wm) / d - 1e-9)) - (N + 1), 0), len(win_tab) - 1)
+    i_start = min(max(int(math.ceil((x_lead + opt.rail_margin_m) / d - 1e-9)) - (N + 1), 0),
+                  len(win_tab) - 1)
     win = np.array([i_start, Ng, *win_tab[i_start], len(win_tab) - 1, int(windowed)],
                    dtype=np.int64)
     bb_act = np.zeros(nmb + 1, dtype=np.int64)
@@ -1191,7 +1182,7 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
     kf = float(track.fastener.k_vertical.value)
     cf = float(track.fastener.c_vertical.value)
     nw = len(wheel_rows)
-    sc = np.array([rails.scale, kf, cf, float(speed_ms), dx, Lr, d, wm, x_lead])
+    sc = np.array([rails.scale, kf, cf, float(speed_ms), dx, Lr, d, opt.rail_margin_m, x_lead])
     ic = np.array([N, nm, rail_off, nw], dtype=np.int64)
     I = (sb_ptr, sb_col, pe_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, rails.fold_j,
          np.array([w["z"] for w in wheel_rows], dtype=np.int64),

@@ -138,6 +138,7 @@ from .solver import (
     _parse_channels,
     build_system,
     choose_dt,
+    csr_row_dot,
     element_forces,
     gather_points,
     max_frequency,
@@ -291,8 +292,7 @@ def _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd):
     nbp = bl_ptr.shape[0] - 1
     gather_points(bl_ptr, bl_mode, bl_val, qb, qbd, wpl, wpld, Fpl, 0, nbp)
     # linear elements (vehicle lateral/longitudinal, structure lateral supports)
-    element_forces(le_ptr, le_dof, le_coef, le_bp, le_bpc, le_k, le_c, u, v, wpl, wpld, f, Fpl,
-                   0, le_ptr.shape[0] - 1)
+    element_forces(le_ptr, le_dof, le_coef, le_bp, le_bpc, le_k, le_c, u, v, wpl, wpld, f, Fpl)
     # yaw dampers (Maxwell, saturating)
     nmd = md_ptr.shape[0] - 1
     for e in range(nmd):
@@ -372,11 +372,7 @@ def _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd):
             rocket_fft.dst(bC, pdS, axes, 1, 1.0, False, 1)
         for i in range(N):
             idx = s * N + i
-            yl = 0.0
-            vl = 0.0
-            for j in range(fy_ptr[idx], fy_ptr[idx + 1]):
-                yl += fy_coef[j] * u[fy_dof[j]]
-                vl += fy_coef[j] * v[fy_dof[j]]
+            yl, vl = csr_row_dot(fy_ptr, fy_dof, fy_coef, idx, u, v)
             bp = fy_bp[idx]
             if bp >= 0:
                 yl += wpl[bp]

@@ -228,6 +228,22 @@ def _wickens_critical_speed(m, Iz, ky, kpsi, f11, f22, b, r0, lam):
     return lo
 
 
+def _restrained_case():
+    """ICE3 middle car with soft, undamped primary springs (Kpy 5e5, Kpx 5e4 N/m) and no yaw
+    dampers on a CRTS II slab and a 20 m beam: the data of the restrained-wheelset tests.
+    Returns (vehicle, track, bridge, car-body offset, Kpy, Kpx)."""
+    data = library.load("vehicle", "ice3_velaro_middle").model_dump(mode="json",
+                                                                      exclude_none=True)
+    Kpy, Kpx = 5e5, 5e4
+    data["primary"].update(Kpy=p(Kpy, "N/m"), Kpx=p(Kpx, "N/m"), Cpy=p(0, "N*s/m"),
+                           Cpx=p(0, "N*s/m"))
+    data.pop("yaw_damper", None)
+    vp = vmod.VehicleParams.model_validate(data)
+    tr = library.load("track", "slab_crts2")
+    br = beam(20.0, 3.45e10, 8.0, 2.0e4, zeta=0.02, ecc=0.0)
+    return vp, tr, br, float(vp.geometry.Lc.value + vp.geometry.Lt.value), Kpy, Kpx
+
+
 def test_hunting_onset_brackets_linear_critical_speed():
     """Hunting of wheelsets restrained by the primary springs to frames held fixed (car body and
     bogie lateral/yaw/roll frozen), 1:20 cone on 60E1: an initial 1 mm offset decays at 0.9 V_c
@@ -239,17 +255,8 @@ def test_hunting_onset_brackets_linear_critical_speed():
     from ttb.contact_geometry import COL
     from ttb.creep import creep_coefficients, hertz_semi_axes_nb
 
-    vp0 = library.load("vehicle", "ice3_velaro_middle")
-    data = vp0.model_dump(mode="json", exclude_none=True)
-    Kpy, Kpx = 5e5, 5e4
-    data["primary"].update(Kpy=p(Kpy, "N/m"), Kpx=p(Kpx, "N/m"), Cpy=p(0, "N*s/m"),
-                           Cpx=p(0, "N*s/m"))
-    data.pop("yaw_damper", None)
-    vp = vmod.VehicleParams.model_validate(data)
-    tr = library.load("track", "slab_crts2")
-    br = beam(20.0, 3.45e10, 8.0, 2.0e4, zeta=0.02, ecc=0.0)
+    vp, tr, br, off, Kpy, Kpx = _restrained_case()
     d = vmod.dof_index
-    off = float(vp.geometry.Lc.value + vp.geometry.Lt.value)
     Vc = None
     growth = {}
     for fac in (0.9, 1.1):
@@ -413,16 +420,7 @@ def test_linearised_critical_speed_vs_wickens():
     from ttb.creep import creep_coefficients, hertz_semi_axes_nb
     from ttb.spatial import equilibrium_state, linearised_eigenvalues
 
-    vp0 = library.load("vehicle", "ice3_velaro_middle")
-    data = vp0.model_dump(mode="json", exclude_none=True)
-    Kpy, Kpx = 5e5, 5e4
-    data["primary"].update(Kpy=p(Kpy, "N/m"), Kpx=p(Kpx, "N/m"), Cpy=p(0, "N*s/m"),
-                           Cpx=p(0, "N*s/m"))
-    data.pop("yaw_damper", None)
-    vp = vmod.VehicleParams.model_validate(data)
-    tr = library.load("track", "slab_crts2")
-    br = beam(20.0, 3.45e10, 8.0, 2.0e4, zeta=0.02, ecc=0.0)
-    off = float(vp.geometry.Lc.value + vp.geometry.Lt.value)
+    vp, tr, br, off, Kpy, Kpx = _restrained_case()
     d = vmod.dof_index
 
     def growth(V):
