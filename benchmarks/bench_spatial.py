@@ -41,11 +41,11 @@ def _case(n_spans, train="ice3_8car"):
 
 
 def run(case, label):
-    from ttb import solver
+    from ttb import spatial
 
     t0 = time.perf_counter()
     c0 = time.process_time()
-    out = solver.run_case(case)
+    out = spatial.run_case(case)
     wall = time.perf_counter() - t0
     cpu = time.process_time() - c0
     ex = out.extra

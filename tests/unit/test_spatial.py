@@ -218,13 +218,15 @@ def test_rail_lateral_torsion_fastener_forces_against_dense_reference(extra_mode
     v[ss.yoff:ss.loff] = rng.normal(size=4 * nm) * 1e-3
     qb = np.zeros(len(vs.bridge_omega))
     f, _ = eval_forces(ss, u, v, qb, qb, 0.0)
-    sc = ss.FS[0]
-    scale, scale_t, ky, cy, ktv, ctv, a = (sc[1], sc[2], sc[3], sc[4], sc[5], sc[6], sc[7])
+    sc = ss.data.consts
+    scale, scale_t, ky, cy, ktv, ctv, a = (sc.rail_scale, sc.tor_scale, sc.k_fastener_lat,
+                                           sc.c_fastener_lat, sc.k_fastener_tor,
+                                           sc.c_fastener_tor, sc.pad_height)
     L = vs.geo.rail_length_m
     xs = np.arange(1, N + 1) * vs.geo.spacing_m
     k = np.arange(1, nm + 1)
     Sh = np.sin(np.outer(xs, k) * math.pi / L)  # (N, nm)
-    ry_w2, ry_c, rt_w2, rt_c = ss.FS[7], ss.FS[8], ss.FS[9], ss.FS[10]
+    ry_w2, ry_c, rt_w2, rt_c = ss.data.ry_w2, ss.data.ry_c, ss.data.rt_w2, ss.data.rt_c
     for side in (0, 1):
         qy = u[ss.yoff + side * nm: ss.yoff + (side + 1) * nm]
         dy = v[ss.yoff + side * nm: ss.yoff + (side + 1) * nm]

@@ -10,6 +10,7 @@ import scipy.sparse
 
 from ttb import library
 from ttb.config import ConfigError
+from ttb.coupled.layout import WIN_D0, WIN_D1, WIN_I0, WIN_N_ROUTE, WIN_RANGES
 from ttb.solver import (
     SolverOptions,
     _shift_window,
@@ -31,11 +32,11 @@ def _system(track="slab_crts2", n_spans=3, margin=10.0, **opt):
 def _rail_at_supports(sys_, u, qb, s):
     """Total rail displacement (modes + base line) at the window's supports, side s."""
     r = sys_.rails
-    win = sys_.I[16]
-    i0, Ng, N = int(win[0]), int(win[1]), r.n_supports
+    M = sys_.data
+    i0, Ng, N = int(M.win[WIN_I0]), int(M.win[WIN_N_ROUTE]), r.n_supports
     ro = sys_.rail_off + s * r.n_modes
     modal = r.shape(r.x_support) @ u[ro:ro + r.n_modes]
-    args = (sys_.I[18], sys_.I[19], sys_.F[18])
+    args = (M.rl_ptr, M.rl_mode, M.rl_val)
     za = rail_line_point(s, i0 - 1, Ng, qb, qb, *args)[0]
     zb = rail_line_point(s, i0 + N, Ng, qb, qb, *args)[0]
     fr = np.arange(1, N + 1) / (N + 1)
@@ -57,26 +58,28 @@ def test_shift_keeps_the_rail_at_the_supports(track):
     nb = len(sys_.bridge_omega)
     qb = rng.normal(scale=1e-3, size=nb)
     qbd = rng.normal(scale=1e-2, size=nb)
-    win = sys_.I[16]
+    M = sys_.data
+    win = M.win
+    ranges = slice(WIN_D0, WIN_D0 + WIN_RANGES)
     # move the window onto the bridge first (base line ends on the deck)
     target = int(round(sys_.geo.x_bridge0 / sys_.geo.spacing_m)) - sys_.rails.n_supports // 2
-    win[0] = max(target, 1)
-    win[2:8] = sys_.I[17][win[0]]
-    i0, Ng = int(win[0]), int(win[1])
+    win[WIN_I0] = max(target, 1)
+    win[ranges] = M.win_tab[win[WIN_I0]]
+    i0, Ng = int(win[WIN_I0]), int(win[WIN_N_ROUTE])
     N = sys_.rails.n_supports
     before = [_rail_at_supports(sys_, u, qb, s) for s in (0, 1)]
     before_v = [_rail_at_supports(sys_, v, qbd, s) for s in (0, 1)]
-    I, F = sys_.I, sys_.F
-    entering = [lower_point(s, i0 + N, Ng, u, v, qb, qbd, I[3], I[4], F[4], I[5], I[6], I[7],
-                            F[5]) for s in (0, 1)]
+    entering = [lower_point(s, i0 + N, Ng, u, v, qb, qbd, M.fastener_ptr, M.fastener_dof,
+                            M.fastener_coef, M.fastener_bp, M.bp_ptr, M.bp_mode, M.bp_val)
+                for s in (0, 1)]
     qbdd = rng.normal(size=nb)
-    d1_old = int(win[3])
-    _shift_window(u, v, a, ap, qb, qbd, qbdd, sys_.I, sys_.F, sys_.W)
-    assert int(win[0]) == i0 + 1
-    assert list(win[2:8]) == list(sys_.I[17][i0 + 1])
+    d1_old = int(win[WIN_D1])
+    _shift_window(u, v, a, ap, qb, qbd, qbdd, M, sys_.work)
+    assert int(win[WIN_I0]) == i0 + 1
+    assert list(win[ranges]) == list(M.win_tab[i0 + 1])
     # structure DOFs entering the window start in the static follow of the deck (E q_b ...)
-    en = scipy.sparse.csr_matrix((sys_.F[22], sys_.I[26], sys_.I[25]), shape=(n, nb))
-    new = slice(d1_old, int(win[3]))
+    en = scipy.sparse.csr_matrix((M.follow_val, M.follow_col, M.follow_ptr), shape=(n, nb))
+    new = slice(d1_old, int(win[WIN_D1]))
     for x, q in ((u, qb), (v, qbd), (a, qbdd), (ap, qbdd)):
         assert np.array_equal(x[new], (en @ q)[new]) or np.allclose(x[new], (en @ q)[new],
                                                                     rtol=1e-12, atol=0)
@@ -111,7 +114,7 @@ def test_window_follows_the_train_with_its_margins():
     d = sys_.geo.spacing_m
     N = sys_.rails.n_supports
     x_wheels = np.array([w["x0"] for w in sys_.wheel_info]) + sys_.speed_ms * res.n_steps * res.dt
-    i0 = int(sys_.I[16][0])
+    i0 = int(sys_.data.win[WIN_I0])
     assert i0 > 0
     x_start, x_end = i0 * d, (i0 + N + 1) * d
     assert x_end - x_wheels.max() >= 8.0
@@ -137,9 +140,10 @@ def test_entering_structure_follows_the_deck_statically(track):
     n = sys_.n_exp
     nb = len(sys_.bridge_omega)
     so = sys_.struct_off
-    lk = scipy.sparse.csr_matrix((sys_.F[16], sys_.I[15], sys_.I[14]), shape=(n, n))
-    ksb = scipy.sparse.csr_matrix((sys_.F[0], sys_.I[1], sys_.I[0]), shape=(n, nb))
-    en = scipy.sparse.csr_matrix((sys_.F[22], sys_.I[26], sys_.I[25]), shape=(n, nb))
+    M = sys_.data
+    lk = scipy.sparse.csr_matrix((M.lin_K, M.lin_col, M.lin_ptr), shape=(n, n))
+    ksb = scipy.sparse.csr_matrix((M.sb_K, M.sb_col, M.sb_ptr), shape=(n, nb))
+    en = scipy.sparse.csr_matrix((M.follow_val, M.follow_col, M.follow_ptr), shape=(n, nb))
     assert en.nnz > 0
     res = (lk[so:, so:] @ en[so:] + ksb[so:]).toarray()
     assert np.abs(res).max() <= 1e-8 * np.abs(ksb.toarray()).max()

@@ -157,7 +157,7 @@ def test_energy_balance_undamped_free_vibration():
     Gr = contact_rows(sys_)
     act = np.flatnonzero(sys_.active)
     Gw = np.array([w["G"] for w in sys_.wheel_info])
-    grav = sys_.F[14][act]
+    grav = sys_.data.gravity[act]
 
     def energy(u, v, qb, qbd):
         X = np.concatenate([u[act], qb])

@@ -45,7 +45,7 @@ def test_each_wheel_carries_half_its_axle_load():
     assert np.abs(qb).max() > 0
     # residual: explicit accelerations at the equilibrium vanish
     f, fb = _eval_forces(sys_, u, np.zeros_like(u), qb, np.zeros_like(qb), True)
-    weight = np.abs(sys_.F[14]).max()
+    weight = np.abs(sys_.data.gravity).max()
     assert np.abs(f[sys_.active]).max() <= 1e-9 * weight
     assert np.abs(fb - sys_.bridge_omega**2 * qb).max() <= 1e-9 * weight
 

@@ -15,6 +15,7 @@ from coupled_cases import beam, p
 
 from ttb import library
 from ttb import vehicle as vmod
+from ttb.coupled.lateral_layout import OUT_FX, OUT_N, OUT_P, OUT_Q
 from ttb.solver import SolverOptions
 from ttb.spatial import build_spatial, eval_forces, run_spatial
 
@@ -90,11 +91,11 @@ def test_pure_rolling_cylindrical_wheels_no_creep_force():
     ss, _opt = _system(wheel="cone:1e-9")
     u, qb, P = _static_state(ss)
     eval_forces(ss, u, np.zeros_like(u), qb, np.zeros_like(qb), 0.0)
-    wout = ss.WS[17]
+    wout = ss.work.wheel_out
     tol = 1e-9 * P.max()
-    assert np.abs(wout[:, 3]).max() < tol  # longitudinal creep force
-    assert np.abs(wout[:, 1]).max() < tol  # lateral force on the rail (creep, no normal comp.)
-    assert wout[:, 2] == pytest.approx(P, rel=1e-3)  # wheels loaded
+    assert np.abs(wout[:, OUT_FX]).max() < tol  # longitudinal creep force
+    assert np.abs(wout[:, OUT_Q]).max() < tol  # lateral force on the rail (creep, no normal)
+    assert wout[:, OUT_N] == pytest.approx(P, rel=1e-3)  # wheels loaded
 
 
 def test_pure_rolling_s1002_only_spin_creep():
@@ -109,15 +110,15 @@ def test_pure_rolling_s1002_only_spin_creep():
     ss, _opt = _system()
     u, qb, P = _static_state(ss)
     eval_forces(ss, u, np.zeros_like(u), qb, np.zeros_like(qb), 0.0)
-    wout = ss.WS[17]
-    assert np.abs(wout[:, 3]).max() < 1e-9 * P.max()
+    wout = ss.work.wheel_out
+    assert np.abs(wout[:, OUT_FX]).max() < 1e-9 * P.max()
     A = ss.tables[0].arrays
     i0 = int(np.argmin(np.abs(A[0])))
     e_star = 2.1e11 / (2 * (1 - 0.09))
     for w in range(8):
         side = "LR"[w % 2]
         sg = -1.0 if side == "L" else 1.0
-        N = wout[w, 2]
+        N = wout[w, OUT_N]
         dl = A[COL[f"delta_{side}"], i0]
         r = A[COL[f"r_{side}"], i0]
         a, b = hertz_semi_axes_nb(N, A[COL[f"apb_{side}"], i0], A[COL[f"m_{side}"], i0],
@@ -127,7 +128,7 @@ def test_pure_rolling_s1002_only_spin_creep():
         _fx, Fy, _mz = she_saturation(0.0, -f23 * xi_sp, 0.0, 0.3, N)
         # lateral force on the wheel: Fy cos(delta) -/+ N sin(delta) (t2, n3 of ttb.creep)
         FY = Fy * math.cos(dl) + sg * N * math.sin(dl) * -1.0
-        assert -wout[w, 1] == pytest.approx(FY, rel=1e-6)
+        assert -wout[w, OUT_Q] == pytest.approx(FY, rel=1e-6)
 
 
 def test_contact_action_reaction_and_resolution():
@@ -152,18 +153,19 @@ def test_contact_action_reaction_and_resolution():
     qb = np.zeros(len(vs.bridge_omega))
     t = 0.05
     f, _fb = eval_forces(ss, u, v, qb, qb, t)
-    wout = ss.WS[17]
+    wout = ss.work.wheel_out
     nm = vs.rails.n_modes
     x = np.array([w["x0"] for w in ss.ws_info]) + vs.speed_ms * t
     k = np.arange(1, nm + 1)
     shp = np.sin(np.outer(k, x) * math.pi / vs.geo.rail_length_m)  # (nm, n_ws)
-    sc, sct, hsc = ss.FS[0][1], ss.FS[0][2], ss.FS[0][8]
+    c = ss.data.consts
+    sc, sct, hsc = c.rail_scale, c.tor_scale, c.shear_centre_depth
     rec = {}
     for side in (0, 1):
         for off, scale, q in ((vs.rail_off, sc, 0), (ss.yoff, sc, 1), (ss.toff, sct, 2)):
             fm = f[off + side * nm: off + (side + 1) * nm]
             rec[side, q] = np.linalg.lstsq(scale * shp, fm, rcond=None)[0]
-    P, Q, N, FX = wout[:, 0], wout[:, 1], wout[:, 2], wout[:, 3]
+    P, Q, N, FX = wout[:, OUT_P], wout[:, OUT_Q], wout[:, OUT_N], wout[:, OUT_FX]
     assert (N > 0).all()
     Fy2 = P**2 + Q**2 - N**2
     assert (Fy2 > -1e-8 * N**2).all()

@@ -63,7 +63,7 @@ def test_winkler_reference_value():
 def test_static_deflection_vs_winkler():
     sys_ = _system()
     u, qb, P, K, G = static_equilibrium(sys_)
-    zr = sys_.W[10].copy()
+    zr = sys_.work.wheel_zr.copy()
     x0 = np.array([w["x0"] for w in sys_.wheel_info])
     left = [i for i, w in enumerate(sys_.wheel_info) if w["side"] == 0]
     for i in left:

@@ -26,6 +26,15 @@ from .integrator import (
     raise_failure,
     zhai_predict,
 )
+from .layout import (
+    STAT_FASTENER_FORCE,
+    STAT_RAIL_DEFLECTION,
+    WIN_D0,
+    WIN_D1,
+    WIN_I0,
+    WIN_LAST,
+    empty_stats,
+)
 from .options import SolverOptions
 from .system import System
 from .window import _shift_window
@@ -36,44 +45,43 @@ RUNAWAY_M = 1.0
 
 @njit(cache=True)
 def _run_chunk(n0, n1, dt, u, v, a, a_prev, f, inv_m, qb, qbd, qbdd, qbp, qbdp, fb, nm_co,
-              I, F, W, W2, V2, w_lr, stats, veh_body, mon_idx, mon_w, mon_a, rec_body,
+              M, W, stats, veh_body, mon_idx, mon_w, mon_a, rec_body,
               rec_mon_w, rec_mon_a, pmax, pmin, rec_every, rec_P, rec_zr, rec_z, rec_zdof,
               chk_dofs, chk_ref, chk_lim):
     """Steps n0..n1-1 (state at t_n0 in, t_n1 out). Returns (status, step), status of
     :func:`failure_status` (runaway: a car body ``u[chk_dofs]`` more than ``chk_lim`` from its
-    static position ``chk_ref``)."""
+    static position ``chk_ref``). M, W: the system's :class:`ttb.coupled.layout.VerticalData`
+    and :class:`ttb.coupled.layout.VerticalWork`."""
     psi = PSI
     phi = PHI
-    P = W[9]
-    zr = W[10]
+    P = W.wheel_P
+    zr = W.wheel_zr
     nw = P.shape[0]
     nveh = veh_body.shape[0]
-    ic = I[12]
-    win = I[16]
-    soff = ic[2] + 2 * ic[1]
-    Nw = ic[0]
-    sc = F[15]
-    d_sup = sc[6]
-    margin = sc[7]
-    x_front0 = sc[8]
-    speed = sc[3]
+    win = M.win
+    soff = M.sizes.rail_off + 2 * M.sizes.n_modes
+    Nw = M.sizes.n_supports
+    d_sup = M.consts.spacing
+    margin = M.consts.margin
+    x_lead0 = M.consts.x_lead0
+    speed = M.consts.speed
     for n in range(n0, n1):
         t = (n + 1) * dt
-        d0 = win[2]
-        d1 = win[3]
+        d0 = win[WIN_D0]
+        d1 = win[WIN_D1]
         zhai_predict(u, v, a, a_prev, dt, psi, phi, 0, soff)
         zhai_predict(u, v, a, a_prev, dt, psi, phi, d0, d1)
         predict_bridge(qb, qbd, qbdd, dt, qbp, qbdp)
-        _forces(u, v, qbp, qbdp, t, f, fb, I, F, W, W2, V2, w_lr, True, stats)
+        _forces(u, v, qbp, qbdp, t, f, fb, M, W, True, stats)
         for i in range(soff):
             a[i] = f[i] * inv_m[i]
         for i in range(d0, d1):
             a[i] = f[i] * inv_m[i]
         newmark_step(qb, qbd, qbdd, fb, nm_co)
         # track window: keep the front wheel at least `margin` from the window's front end
-        while (win[0] < win[8]
-               and x_front0 + speed * t + margin > (win[0] + Nw + 1) * d_sup):
-            _shift_window(u, v, a, a_prev, qb, qbd, qbdd, I, F, W)
+        while (win[WIN_I0] < win[WIN_LAST]
+               and x_lead0 + speed * t + margin > (win[WIN_I0] + Nw + 1) * d_sup):
+            _shift_window(u, v, a, a_prev, qb, qbd, qbdd, M, W)
         # records
         for k in range(nveh):
             rec_body[n, 2 * k] = a[veh_body[k, 0]]
@@ -97,8 +105,8 @@ def _run_chunk(n0, n1, dt, u, v, a, a_prev, f, inv_m, qb, qbd, qbdd, qbp, qbdp, 
                 pmax[w] = pw
             if pw < pmin[w]:
                 pmin[w] = pw
-            if zr[w] > stats[3]:
-                stats[3] = zr[w]
+            if zr[w] > stats[STAT_RAIL_DEFLECTION]:
+                stats[STAT_RAIL_DEFLECTION] = zr[w]
         if rec_every > 0 and (n + 1) % rec_every == 0:
             r = (n + 1) // rec_every
             if r < rec_P.shape[0]:
@@ -108,7 +116,7 @@ def _run_chunk(n0, n1, dt, u, v, a, a_prev, f, inv_m, qb, qbd, qbdd, qbp, qbdp, 
                 for j in range(rec_zdof.shape[0]):
                     rec_z[r, j] = u[rec_zdof[j]]
         # failure checks
-        if not math.isfinite(stats[0]):
+        if not math.isfinite(stats[STAT_FASTENER_FORCE]):
             return STEP_NONFINITE, n
         status = failure_status(psum, qb, u, chk_dofs, chk_ref, chk_lim)
         if status != STEP_OK:
@@ -218,7 +226,7 @@ def run_system(sys_: System, options: SolverOptions, record_wheels: bool = False
     qb = qb0.copy()
     qbd = np.zeros(nb)
     qbdd = (fb - sys_.bridge_omega**2 * qb) - 2 * sys_.bridge_zeta * sys_.bridge_omega * qbd
-    stats = np.array([-np.inf, -np.inf, 1.0, -np.inf])
+    stats = empty_stats()
     veh_body = np.array([[35 * k + vmod.dof_index(0, vmod.VERT),
                           35 * k + vmod.dof_index(0, vmod.PITCH)] for k in range(nv)],
                         dtype=np.int64).reshape(nv, 2)
@@ -250,7 +258,7 @@ def run_system(sys_: System, options: SolverOptions, record_wheels: bool = False
         rec_zr = np.zeros((n_rec, nw))
         rec_z = np.zeros((n_rec, len(zd)))
         rec_P[0] = P_static
-        rec_zr[0] = sys_.W[10]
+        rec_zr[0] = sys_.work.wheel_zr
         rec_z[0] = u0[zd] if len(zd) else 0.0
     else:
         rec_every = 0
@@ -269,8 +277,7 @@ def run_system(sys_: System, options: SolverOptions, record_wheels: bool = False
         while n < n_steps:
             n1 = min(n + options.chunk_steps, n_steps)
             status, step = kern(n, n1, dt, u, v, a, a_prev, f, sys_.inv_m, qb, qbd, qbdd, qbp,
-                                qbdp, fb, co, sys_.I, sys_.F, sys_.W, sys_.W2, sys_.V2,
-                                sys_.w_lr, stats, veh_body,
+                                qbdp, fb, co, sys_.data, sys_.work, stats, veh_body,
                                 mon_idx, mon_wv, mon_av, rec_body, rec_mon_w, rec_mon_a, pmax,
                                 pmin, rec_every, rec_P, rec_zr, rec_z, zd, chk_dofs, chk_ref,
                                 RUNAWAY_M)

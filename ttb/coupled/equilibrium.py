@@ -15,15 +15,15 @@ from .. import vehicle as vmod
 from ..contact import hertz_compression, hertz_stiffness
 from ..results import NumericalFailure
 from .forces import _forces
+from .layout import STAT_SIZE, WIN_I0, WIN_N_ROUTE
 from .system import System
 
 
 def _eval_forces(sys_: System, u, v, qb, qbd, contact: bool, t: float = 0.0):
     f = np.zeros(sys_.n_exp)
     fb = np.zeros(len(sys_.bridge_omega))
-    stats = np.zeros(4)
-    _forces(u, v, qb, qbd, t, f, fb, sys_.I, sys_.F, sys_.W, sys_.W2, sys_.V2, sys_.w_lr,
-            contact, stats)
+    stats = np.zeros(STAT_SIZE)
+    _forces(u, v, qb, qbd, t, f, fb, sys_.data, sys_.work, contact, stats)
     return f, fb
 
 
@@ -40,7 +40,7 @@ def _full_residual(sys_: System, X, contact=True):
 
 
 @njit(cache=True)
-def _fd_columns(act, nexp, nb, bridge_w2, I, F, W, W2, V2, w_lr, K):
+def _fd_columns(act, nexp, nb, bridge_w2, M, W, K):
     """Columns of the linear stiffness by unit perturbations of the force routine (no contact),
     over [active explicit DOFs | bridge modes]; K (n x n) is filled in place with the TRANSPOSE
     (K[j, i] = column j; callers symmetrise)."""
@@ -53,14 +53,14 @@ def _fd_columns(act, nexp, nb, bridge_w2, I, F, W, W2, V2, w_lr, K):
     fb0 = np.zeros(nb)
     f = np.zeros(nexp)
     fb = np.zeros(nb)
-    st = np.zeros(4)
-    _forces(u, v, qb, qbd, 0.0, f0, fb0, I, F, W, W2, V2, w_lr, False, st)
+    st = np.zeros(STAT_SIZE)
+    _forces(u, v, qb, qbd, 0.0, f0, fb0, M, W, False, st)
     for j in range(na + nb):
         if j < na:
             u[act[j]] = 1.0
         else:
             qb[j - na] = 1.0
-        _forces(u, v, qb, qbd, 0.0, f, fb, I, F, W, W2, V2, w_lr, False, st)
+        _forces(u, v, qb, qbd, 0.0, f, fb, M, W, False, st)
         # stored transposed (row j, contiguous); linear_stiffness symmetrises, so the result
         # is bitwise the same as column storage
         for i in range(na):
@@ -81,8 +81,8 @@ def linear_stiffness(sys_: System) -> np.ndarray:
     nb = len(sys_.bridge_omega)
     n = len(act) + nb
     K = np.empty((n, n))
-    _fd_columns(act, sys_.n_exp, nb, np.ascontiguousarray(sys_.bridge_omega**2), sys_.I, sys_.F,
-                sys_.W, sys_.W2, sys_.V2, sys_.w_lr, K)
+    _fd_columns(act, sys_.n_exp, nb, np.ascontiguousarray(sys_.bridge_omega**2), sys_.data,
+                sys_.work, K)
     _symmetrise(K)
     return K
 
@@ -114,9 +114,9 @@ def contact_rows(sys_: System) -> np.ndarray:
     G = np.zeros((len(sys_.wheel_info), n))
     r = sys_.rails
     na = len(act)
-    win = sys_.I[16]
-    i0, Ng = int(win[0]), int(win[1])
-    rl_ptr, rl_mode, rl_val = sys_.I[18], sys_.I[19], sys_.F[18]
+    M = sys_.data
+    i0, Ng = int(M.win[WIN_I0]), int(M.win[WIN_N_ROUTE])
+    rl_ptr, rl_mode, rl_val = M.rl_ptr, M.rl_mode, M.rl_val
     xoff = i0 * sys_.geo.spacing_m
     for iw, w in enumerate(sys_.wheel_info):
         G[iw, pos[w["z"]]] += 1.0
@@ -244,7 +244,7 @@ def static_equilibrium(sys_: System, tol: float = 1e-11, max_iter: int = 40):
     ok = False
     for _ in range(max_iter):
         R = _full_residual(sys_, X, contact=True)
-        dz = sys_.W[9]  # wheel forces of this evaluation
+        dz = sys_.work.wheel_P  # wheel forces of this evaluation
         P = np.maximum(dz, 1e-3 * P0)
         D = np.array([hertz_stiffness(p, g) for p, g in zip(P, Gw, strict=True)]) - kh0
         z = solve(R)
@@ -262,7 +262,7 @@ def static_equilibrium(sys_: System, tol: float = 1e-11, max_iter: int = 40):
     u[act] = X[:len(act)]
     qb = X[len(act):].copy()
     _eval_forces(sys_, u, np.zeros_like(u), qb, np.zeros_like(qb), True)
-    P = sys_.W[9].copy()
+    P = sys_.work.wheel_P.copy()
     return u, qb, P, K, G
 
 

@@ -10,57 +10,78 @@ import rocket_fft  # noqa: F401  (registers the FFT low-level interface for numb
 from numba import njit
 
 from ..contact import hertz_force
+from .layout import (
+    BB_COUNT,
+    STAT_FASTENER_FORCE,
+    STAT_ON,
+    STAT_STRUCTURE_DISP,
+    WIN_D0,
+    WIN_D1,
+    WIN_I0,
+    WIN_N_ROUTE,
+    WIN_P0,
+    WIN_P1,
+    ZB_R_A,
+    ZB_R_B,
+    ZB_STRIDE,
+    ZB_Z_A,
+    ZB_Z_B,
+    ZB_ZD_A,
+    ZB_ZD_B,
+)
 from .rail_geometry import grid_point
 from .sparse import csr_row_dot, gather_points, kc_rows_sub, rail_line_point
 
 
 @njit(cache=True)
-def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
+def _forces(u, v, qb, qbd, t, f, fb, M, W, contact_on, stats):
     """Generalised forces on the explicit DOFs (f) and modal forces on the bridge (fb).
 
-    I: int arrays (sb_ptr, sb_col, pe_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, fold_j,
-       w_z, w_roll, w_side, ic, axes, lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, pe_mode,
-       bb_ptr, bb_col, pp_ptr, pp_pos, en_ptr, en_col, bb_act, bs_ptr, bs_col, bs_rng); F: float
-       arrays (sb_K, sb_C, e_k, e_c, fl_coef, bp_val, fold_s, rail_w2, rail_c, w_y, w_x0, w_G,
-       irr_L, irr_R, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C, pe_val, en_val, bs_K, bs_C);
-       sb/bb: the track-deck elements condensed onto the bridge modes, bs: K_sb by mode with
-       bs_rng its entries on the window's DOFs, pe/pp/e_k/e_c: those elements one by one (for
-       bb), en: the structure's static follow of the deck (entering DOFs), see build_system;
-    W: work arrays (wp, wpd, Fp, bufA, bufB, wth, wc2, b1, b2, P, zr, zb: base line of the
-    window [z_A, z_B, zd_A, zd_B] x side, then its reactions [R_A, R_B] x side); W2: (S_left,
-    S_right) sine tables; V2: per-side wheel vectors; w_lr: (left wheel indices, right wheel
-    indices); stats: running maxima [fastener force, structure displacement under fasteners]
-    (updated when stats[2] > 0).
+    M: :class:`ttb.coupled.layout.VerticalData` (the system's arrays and constants; deck
+    coupling: sb/bb the track-deck elements condensed onto the bridge modes, bs K_sb by mode
+    with bs_range its entries on the window's DOFs, see build_system); W:
+    :class:`ttb.coupled.layout.VerticalWork` (wheel forces W.wheel_P and rail deflections
+    W.wheel_zr of this evaluation, the rails' base line W.zb); stats: running maxima (slots
+    STAT_*, updated when stats[STAT_ON] > 0).
 
-    Track window (``win`` = [i0, N_route, d0, d1, p0, p1, e0, e1, ...]): the rails span the
-    global supports i0..i0+N-1; only the structure DOFs d0..d1-1 (with their deck elements
-    e0..e1-1, condensed in bb) and the bridge points under the fasteners p0..p1-1 are
-    evaluated (the whole route when the window is off).
+    Track window (``M.win``, slots WIN_*): the rails span the global supports i0..i0+N-1; only
+    the structure DOFs d0..d1-1 (with their deck elements e0..e1-1, condensed in bb) and the
+    bridge points under the fasteners p0..p1-1 are evaluated (the whole route when the window
+    is off).
     """
-    (sb_ptr, sb_col, pe_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, fold_j, w_z, w_roll,
-     w_side, ic, axes, lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, pe_mode, bb_ptr, bb_col,
-     pp_ptr, pp_pos, en_ptr, en_col, bb_act, bs_ptr, bs_col, bs_rng) = I
-    (sb_K, sb_C, e_k, e_c, fl_coef, bp_val, fold_s, rail_w2, rail_c, w_y, w_x0, w_G,
-     irr_L, irr_R, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C, pe_val, en_val, bs_K, bs_C) = F
-    wp, wpd, Fp, bufA, bufB, wth, wc2, b1, b2, P, zr, zb = W
-    N = ic[0]
-    nm = ic[1]
-    roff = ic[2]
-    nw = ic[3]
+    sb_ptr, sb_col, sb_K, sb_C = M.sb_ptr, M.sb_col, M.sb_K, M.sb_C
+    fl_ptr, fl_dof, fl_coef, fl_bp = (M.fastener_ptr, M.fastener_dof, M.fastener_coef,
+                                      M.fastener_bp)
+    bp_ptr, bp_mode, bp_val = M.bp_ptr, M.bp_mode, M.bp_val
+    fold_j, fold_s, rail_w2, rail_c, axes = M.fold_j, M.fold_s, M.rail_w2, M.rail_c, M.fft_axes
+    w_z, w_roll, w_y, w_x0, w_G = M.wheel_z, M.wheel_roll, M.wheel_y, M.wheel_x0, M.wheel_G
+    lk_ptr, lk_col, lk_K, lk_C = M.lin_ptr, M.lin_col, M.lin_K, M.lin_C
+    win = M.win
+    rl_ptr, rl_mode, rl_val = M.rl_ptr, M.rl_mode, M.rl_val
+    bb_ptr, bb_col, bb_K, bb_C, bb_act = M.bb_ptr, M.bb_col, M.bb_K, M.bb_C, M.bb_active
+    bs_col, bs_K, bs_C, bs_rng = M.bs_col, M.bs_K, M.bs_C, M.bs_range
+    irr_L, irr_R, gvec = M.irr_left, M.irr_right, M.gravity
+    wp, wpd, Fp, bufA, bufB, P, zr, zb = (W.bp_w, W.bp_wd, W.bp_force, W.buf_a, W.buf_b,
+                                          W.wheel_P, W.wheel_zr, W.zb)
+    N = M.sizes.n_supports
+    nm = M.sizes.n_modes
+    roff = M.sizes.rail_off
+    nw = M.sizes.n_wheels
     soff = roff + 2 * nm
-    i0 = win[0]
-    Ng = win[1]
-    d0 = win[2]
-    d1 = win[3]
-    p0 = win[4]
-    p1 = win[5]
-    scale = sc[0]
-    kf = sc[1]
-    cf = sc[2]
-    speed = sc[3]
-    irr_dx = sc[4]
-    rail_L = sc[5]
-    xoff = i0 * sc[6]
+    i0 = win[WIN_I0]
+    Ng = win[WIN_N_ROUTE]
+    d0 = win[WIN_D0]
+    d1 = win[WIN_D1]
+    p0 = win[WIN_P0]
+    p1 = win[WIN_P1]
+    sc = M.consts
+    scale = sc.rail_scale
+    kf = sc.k_fastener
+    cf = sc.c_fastener
+    speed = sc.speed
+    irr_dx = sc.irr_dx
+    rail_L = sc.rail_length
+    xoff = i0 * sc.spacing
     n_irr = irr_L.shape[0]
     for i in range(soff):
         f[i] = gvec[i]
@@ -78,8 +99,8 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
     # the bridge modes: structure side f_s -= K_sb q_b + C_sb q_b', bridge side
     # f_b -= K_bs u_s + C_bs v_s (structure DOFs in the window) + K_bb q_b + C_bb q_b'
     kc_rows_sub(sb_ptr, sb_col, sb_K, sb_C, qb, qbd, f, d0, d1)
-    for r in range(bb_act[0]):
-        m = bb_act[1 + r]
+    for r in range(bb_act[BB_COUNT]):
+        m = bb_act[BB_COUNT + 1 + r]
         acc = 0.0
         for j in range(bs_rng[2 * m], bs_rng[2 * m + 1]):
             c = bs_col[j]
@@ -92,18 +113,18 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
     for s in range(2):
         za, zda = rail_line_point(s, i0 - 1, Ng, qb, qbd, rl_ptr, rl_mode, rl_val)
         zbb, zdb = rail_line_point(s, i0 + N, Ng, qb, qbd, rl_ptr, rl_mode, rl_val)
-        zb[4 * s] = za
-        zb[4 * s + 1] = zbb
-        zb[4 * s + 2] = zda
-        zb[4 * s + 3] = zdb
+        zb[ZB_STRIDE * s + ZB_Z_A] = za
+        zb[ZB_STRIDE * s + ZB_Z_B] = zbb
+        zb[ZB_STRIDE * s + ZB_ZD_A] = zda
+        zb[ZB_STRIDE * s + ZB_ZD_B] = zdb
     # fasteners: rail displacement at supports and modal forces by DST-I
     half = 0.5 * scale
     for s in range(2):
         ro = roff + s * nm
-        za = zb[4 * s]
-        dza = zb[4 * s + 1] - za
-        zda = zb[4 * s + 2]
-        dzda = zb[4 * s + 3] - zda
+        za = zb[ZB_STRIDE * s + ZB_Z_A]
+        dza = zb[ZB_STRIDE * s + ZB_Z_B] - za
+        zda = zb[ZB_STRIDE * s + ZB_ZD_A]
+        dzda = zb[ZB_STRIDE * s + ZB_ZD_B] - zda
         ra = 0.0
         rb = 0.0
         for i in range(N):
@@ -123,11 +144,11 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
                 vl += wpd[bp]
             Ff = (half * bufB[i] + kf * (za + fr * dza) + cf * (zda + fr * dzda)
                   - kf * zl - cf * vl)
-            if stats[2] > 0.0:
-                if Ff > stats[0]:
-                    stats[0] = Ff
-                if zl > stats[1]:
-                    stats[1] = zl
+            if stats[STAT_ON] > 0.0:
+                if Ff > stats[STAT_FASTENER_FORCE]:
+                    stats[STAT_FASTENER_FORCE] = Ff
+                if zl > stats[STAT_STRUCTURE_DISP]:
+                    stats[STAT_STRUCTURE_DISP] = zl
             for j in range(fl_ptr[idx], fl_ptr[idx + 1]):
                 f[fl_dof[j]] += Ff * fl_coef[j]
             if bp >= 0:
@@ -135,8 +156,8 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
             bufA[i] = Ff
             ra -= Ff * (1.0 - fr)
             rb -= Ff * fr
-        zb[8 + 2 * s] = ra
-        zb[9 + 2 * s] = rb
+        zb[ZB_R_A + 2 * s] = ra
+        zb[ZB_R_B + 2 * s] = rb
         rocket_fft.dst(bufA, bufB, axes, 1, 1.0, False, 1)
         for k in range(nm):
             j = fold_j[k]
@@ -153,14 +174,15 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
     if contact_on:
         kth = math.pi / rail_L
         for s in range(2):
-            S = W2[s]
-            Pv = V2[4 * s]
-            c2 = V2[4 * s + 1]
-            s0 = V2[4 * s + 2]
-            s1 = V2[4 * s + 3]
-            fv = V2[8 + s]
-            zz = V2[10 + s]
-            idx = w_lr[s]
+            side = W.sides[s]
+            S = side.sines
+            Pv = side.force
+            c2 = side.cheb_c2
+            s0 = side.cheb_s0
+            s1 = side.cheb_s1
+            fv = side.modal
+            zz = side.rail_q
+            idx = M.wheels_by_side[s]
             nn = idx.shape[0]
             ro = roff + s * nm
             for jj in range(nn):
@@ -177,8 +199,8 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
                     zz[jj] += sk * q
                     s1[jj] = c2[jj] * sk - s0[jj]
                     s0[jj] = sk
-            za = zb[4 * s]
-            dza = zb[4 * s + 1] - za
+            za = zb[ZB_STRIDE * s + ZB_Z_A]
+            dza = zb[ZB_STRIDE * s + ZB_Z_B] - za
             for jj in range(nn):
                 w = idx[jj]
                 x = w_x0[w] + speed * t
@@ -195,8 +217,8 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
                 f[w_z[w]] -= Pw
                 f[w_roll[w]] -= Pw * w_y[w]
                 frw = (x - xoff) / rail_L
-                zb[8 + 2 * s] += Pw * (1.0 - frw)
-                zb[9 + 2 * s] += Pw * frw
+                zb[ZB_R_A + 2 * s] += Pw * (1.0 - frw)
+                zb[ZB_R_B + 2 * s] += Pw * frw
             if nn > 0:
                 np.dot(S, Pv, fv)
                 for k in range(nm):
@@ -212,7 +234,7 @@ def _forces(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, contact_on, stats):
             i = i0 - 1 if e == 0 else i0 + N
             if i < 0 or i >= Ng:
                 continue
-            rr = zb[8 + 2 * s + e]
+            rr = zb[ZB_R_A + 2 * s + e]
             idx = s * Ng + i
             for j in range(rl_ptr[idx], rl_ptr[idx + 1]):
                 fb[rl_mode[j]] += rr * rl_val[j]

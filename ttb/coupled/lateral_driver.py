@@ -29,7 +29,9 @@ from .lateral_equilibrium import (
     relax_track_lateral,
 )
 from .lateral_forces import _advance_maxwell, _eval_all
+from .lateral_layout import OUT_P, OUT_Q, OUT_SIZE, OUT_ZR, with_creep_modes
 from .lateral_system import SpatialSystem, eval_forces
+from .layout import STAT_RAIL_DEFLECTION, empty_stats
 from .options import SolverOptions
 
 LAT, VERT, ROLL, YAW, PITCH = vmod.LAT, vmod.VERT, vmod.ROLL, vmod.YAW, vmod.PITCH
@@ -37,18 +39,20 @@ LAT, VERT, ROLL, YAW, PITCH = vmod.LAT, vmod.VERT, vmod.ROLL, vmod.YAW, vmod.PIT
 
 @njit(cache=True)
 def _run_chunk_spatial(n0, n1, dt, u, v, a, a_prev, f, inv_m, qb, qbd, qbdd, qbp, qbdp, fb,
-                       nm_co, I, F, W, W2, V2, w_lr, IS, FS, WS, WB, xd, stats, n_v, veh_dofs,
-                       rec_veh, mon, rec_mon, wrec_every, rec_w, pmax, pmin, chk_dofs, chk_ref,
-                       chk_lim, rec_zdof, rec_z):
-    """Steps n0..n1-1. Returns (status, step), status of :func:`failure_status`."""
+                       nm_co, M, W, L, LW, xd, stats, veh_dofs, rec_veh, mon, rec_mon,
+                       wrec_every, rec_w, pmax, pmin, chk_dofs, chk_ref, chk_lim, rec_zdof,
+                       rec_z):
+    """Steps n0..n1-1. Returns (status, step), status of :func:`failure_status`. M, W: the
+    vertical system's data and work (:mod:`ttb.coupled.layout`), L, LW: the spatial ones
+    (:mod:`ttb.coupled.lateral_layout`)."""
     psi = PSI
     phi = PHI
     nexp = u.shape[0]
     nb = qb.shape[0]
-    wout = WS[17]
-    md_e = WS[18]
-    md_par = FS[16]
-    lin = FS[0][14]
+    wout = LW.wheel_out
+    md_e = LW.md_e
+    md_par = L.md_par
+    lin = L.consts.yaw_damper_linear
     nw = wout.shape[0]
     nvd = veh_dofs.shape[0]
     nmon = mon.shape[0]
@@ -56,8 +60,7 @@ def _run_chunk_spatial(n0, n1, dt, u, v, a, a_prev, f, inv_m, qb, qbd, qbdd, qbp
         t = (n + 1) * dt
         zhai_predict(u, v, a, a_prev, dt, psi, phi, 0, nexp)
         predict_bridge(qb, qbd, qbdd, dt, qbp, qbdp)
-        _eval_all(u, v, qbp, qbdp, t, f, fb, I, F, W, W2, V2, w_lr, IS, FS, WS, WB, xd,
-                  stats, n_v)
+        _eval_all(u, v, qbp, qbdp, t, f, fb, M, W, L, LW, xd, stats)
         _advance_maxwell(xd, md_e, md_par, dt, lin)
         for i in range(nexp):
             a[i] = f[i] * inv_m[i]
@@ -80,14 +83,14 @@ def _run_chunk_spatial(n0, n1, dt, u, v, a, a_prev, f, inv_m, qb, qbd, qbdd, qbp
             rec_mon[n, i, 3] = sva
         psum = 0.0
         for w in range(nw):
-            pw = wout[w, 0]
-            psum += pw + wout[w, 1]
+            pw = wout[w, OUT_P]
+            psum += pw + wout[w, OUT_Q]
             if pw > pmax[w]:
                 pmax[w] = pw
             if pw < pmin[w]:
                 pmin[w] = pw
-            if wout[w, 4] > stats[3]:
-                stats[3] = wout[w, 4]
+            if wout[w, OUT_ZR] > stats[STAT_RAIL_DEFLECTION]:
+                stats[STAT_RAIL_DEFLECTION] = wout[w, OUT_ZR]
         if (n + 1) % wrec_every == 0:
             r = (n + 1) // wrec_every
             if r < rec_w.shape[0]:
@@ -151,7 +154,7 @@ def run_spatial(ss: SpatialSystem, options: SolverOptions, duration_s: float | N
     dt, limit = choose_dt(options, om, ze)
     del K
     check_creep_damping_step(ss, dt, P_static)
-    ss.IS[0][7], ss.IS[0][8] = creep_rail_mode_limits(ss, dt, P_static)
+    ss.data = with_creep_modes(ss.data, *creep_rail_mode_limits(ss, dt, P_static))
     T = duration_s if duration_s is not None else vs.geo.duration_s
     n_steps = int(math.ceil(T / dt - 1e-9))
     nb = len(vs.bridge_omega)
@@ -173,7 +176,7 @@ def run_spatial(ss: SpatialSystem, options: SolverOptions, duration_s: float | N
     a = f * ss.inv_m
     a_prev = a.copy()
     qbdd = fb - vs.bridge_omega**2 * qb
-    stats = np.array([-np.inf, -np.inf, 1.0, -np.inf])
+    stats = empty_stats()
     nv = len(vs.vehicles)
     d = vmod.dof_index
     veh_dofs = []
@@ -187,13 +190,13 @@ def run_spatial(ss: SpatialSystem, options: SolverOptions, duration_s: float | N
     rec_mon = np.zeros((n_steps, nmon, 4))
     wrec = 1 if wheel_rec_dt_s is None else max(1, int(round(wheel_rec_dt_s / dt)))
     nw = 2 * len(ss.ws_info)
-    rec_w = np.zeros((n_steps // wrec + 1, nw, 6), dtype=np.float32)  # memory: R1 90 MB
-    rec_w[0] = ss.WS[17]
+    rec_w = np.zeros((n_steps // wrec + 1, nw, OUT_SIZE), dtype=np.float32)  # R1: 90 MB
+    rec_w[0] = ss.work.wheel_out
     zd = np.array(z_dofs or [], dtype=np.int64)
     rec_z = np.zeros((rec_w.shape[0], len(zd)))
     if len(zd):
         rec_z[0] = u[zd]
-    P0 = ss.WS[17][:, 0].copy()
+    P0 = ss.work.wheel_out[:, OUT_P].copy()
     pmax = P0.copy()
     pmin = P0.copy()
     chk_dofs = np.array([35 * k + d(0, q) for k in range(nv) for q in (VERT, LAT)],
@@ -207,11 +210,10 @@ def run_spatial(ss: SpatialSystem, options: SolverOptions, duration_s: float | N
     while n < n_steps:
         n1 = min(n + options.chunk_steps, n_steps)
         status, step = _run_chunk_spatial(n, n1, dt, u, v, a, a_prev, f, ss.inv_m, qb, qbd,
-                                          qbdd, qbp, qbdp, fb, co, vs.I, vs.F, vs.W, vs.W2,
-                                          vs.V2, vs.w_lr, ss.IS, ss.FS, ss.WS, ss.WB, xd,
-                                          stats, ss.n_v, veh_dofs, rec_veh, mon, rec_mon, wrec,
-                                          rec_w, pmax, pmin, chk_dofs, chk_ref, RUNAWAY_M, zd,
-                                          rec_z)
+                                          qbdd, qbp, qbdp, fb, co, vs.data, vs.work,
+                                          ss.data, ss.work, xd, stats, veh_dofs, rec_veh, mon,
+                                          rec_mon, wrec, rec_w, pmax, pmin, chk_dofs, chk_ref,
+                                          RUNAWAY_M, zd, rec_z)
         if status != STEP_OK:
             bar.close()
             raise_failure(status, step, dt, "car-body displacement beyond 1 m")
@@ -228,7 +230,8 @@ def run_spatial(ss: SpatialSystem, options: SolverOptions, duration_s: float | N
     vres = RunResult(sys=vs, dt=dt, n_steps=n_steps, t=np.arange(1, n_steps + 1) * dt, u0=u0v,
                      qb0=qb0, P_static=P_static, rec_body=body, rec_mon_w=vsys_mon_w,
                      rec_mon_a=vsys_mon_a, pmax=pmax, pmin=pmin, stats=stats, rec_every=wrec,
-                     rec_P=rec_w[:, :, 0], rec_zr=rec_w[:, :, 4], rec_z=rec_z, rec_zdof=zd,
+                     rec_P=rec_w[:, :, OUT_P], rec_zr=rec_w[:, :, OUT_ZR], rec_z=rec_z,
+                     rec_zdof=zd,
                      omega_max=om, zeta_max=ze,
                      dt_limit=limit, wall_s=wall, u_end=u[:ss.n_v], v_end=v[:ss.n_v],
                      qb_end=qb)

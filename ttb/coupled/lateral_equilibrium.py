@@ -7,6 +7,7 @@ import numpy as np
 from ..config import ConfigError
 from ..contact_geometry import COL
 from .equilibrium import static_equilibrium
+from .lateral_layout import OUT_N
 from .lateral_system import SpatialSystem, eval_forces
 from .options import SolverOptions
 
@@ -62,7 +63,7 @@ def check_creep_damping_step(ss: SpatialSystem, dt: float, P_static, x_lim: floa
 
     vs = ss.vsys
     V = vs.speed_ms
-    e_star = float(ss.FS[0][13])
+    e_star = ss.data.consts.e_star
     worst = 0.0
     for w in ss.ws_info:
         vp = vs.vehicles[w["vehicle"]]
@@ -103,9 +104,9 @@ def creep_rail_mode_limits(ss: SpatialSystem, dt: float, P_static, x_max: float 
     nm = vs.rails.n_modes
     L = vs.geo.rail_length_m
     m_r = vs.rails.m
-    rail_I0 = float(ss.FS[0][2]) ** -2 * 2.0 / L  # rho I0 from the torsion scale
-    e_star = float(ss.FS[0][13])
-    h = float(ss.FS[0][8])
+    rail_I0 = ss.data.consts.tor_scale ** -2 * 2.0 / L  # rho I0 from the torsion scale
+    e_star = ss.data.consts.e_star
+    h = ss.data.consts.shear_centre_depth
     f22 = 0.0
     for w in ss.ws_info:
         tab = ss.tables[w["tab"]]
@@ -125,19 +126,20 @@ def _lateral_diag(ss: SpatialSystem) -> np.ndarray:
     """Diagonal stiffness estimate of the track's lateral/torsion DOFs (preconditioner)."""
     vs = ss.vsys
     N = vs.geo.n_supports
-    sc = ss.FS[0]
-    kfy, ktv, af, scale, scale_t = sc[3], sc[5], sc[7], sc[1], sc[2]
-    ry_w2, rt_w2 = ss.FS[7], ss.FS[9]
+    Ld = ss.data
+    sc = Ld.consts
+    kfy, ktv, af = sc.k_fastener_lat, sc.k_fastener_tor, sc.pad_height
+    scale, scale_t = sc.rail_scale, sc.tor_scale
+    ry_w2, rt_w2 = Ld.ry_w2, Ld.rt_w2
     dy = ry_w2 + kfy * scale**2 * 0.5 * (N + 1)
     dt_ = rt_w2 + (ktv + kfy * af * af) * scale_t**2 * 0.5 * (N + 1)
     dl = np.zeros(ss.n_exp - ss.loff)
-    le_ptr, le_dof = ss.IS[1], ss.IS[2]
-    le_coef, le_k = ss.FS[1], ss.FS[2]
+    le_ptr, le_dof, le_coef, le_k = Ld.le_ptr, Ld.le_dof, Ld.le_coef, Ld.le_k
     for e in range(len(le_ptr) - 1):
         for j in range(le_ptr[e], le_ptr[e + 1]):
             if le_dof[j] >= ss.loff:
                 dl[le_dof[j] - ss.loff] += le_k[e] * le_coef[j] ** 2
-    fy_ptr, fy_dof, fy_coef = ss.IS[6], ss.IS[7], ss.FS[6]
+    fy_ptr, fy_dof, fy_coef = Ld.fy_ptr, Ld.fy_dof, Ld.fy_coef
     for i in range(len(fy_ptr) - 1):
         for j in range(fy_ptr[i], fy_ptr[i + 1]):
             dl[fy_dof[j] - ss.loff] += kfy * fy_coef[j] ** 2
@@ -169,7 +171,7 @@ def relax_track_lateral(ss: SpatialSystem, u: np.ndarray, qb: np.ndarray, tol: f
 
     x = u[J].copy()
     r = resid(x)
-    scale_f = max(float(np.abs(ss.WS[17][:, 2]).max()), 1.0)
+    scale_f = max(float(np.abs(ss.work.wheel_out[:, OUT_N]).max()), 1.0)
     r0 = float(np.abs(r).max())
     dinv = 1.0 / _lateral_diag(ss)
     M = spla.LinearOperator((len(J), len(J)), matvec=lambda y: dinv * y)

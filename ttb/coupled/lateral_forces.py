@@ -19,6 +19,45 @@ from ..creep import (
     she_saturation_nb,
 )
 from .forces import _forces
+from .lateral_layout import (
+    MD_C,
+    MD_F_SAT,
+    MD_K_SERIES,
+    OUT_FX,
+    OUT_N,
+    OUT_P,
+    OUT_Q,
+    OUT_YREL,
+    OUT_ZR,
+    RF_SIZE,
+    RF_T,
+    RF_TD,
+    RF_Y,
+    RF_YD,
+    RF_Z,
+    RF_ZD,
+    RL_T,
+    RL_Y,
+    RL_Z,
+    ST_CLEARANCE,
+    ST_K,
+    TAB_APB,
+    TAB_C11,
+    TAB_C22,
+    TAB_C23,
+    TAB_C33,
+    TAB_DELTA,
+    TAB_DZ,
+    TAB_ETA,
+    TAB_GRID,
+    TAB_M,
+    TAB_N,
+    TAB_PHI,
+    TAB_R,
+    TAB_SIDE,
+    TAB_SIDE_STRIDE,
+    TAB_U,
+)
 from .rail_geometry import grid_point
 from .sparse import csr_row_dot, element_forces, gather_points
 
@@ -26,7 +65,7 @@ from .sparse import csr_row_dot, element_forces, gather_points
 @njit(cache=True)
 def _interp_rows(tab, y, out):
     """Linear interpolation of all table rows at y (uniform grid in row 0, clamped)."""
-    yg = tab[0]
+    yg = tab[TAB_GRID]
     ny = yg.shape[0]
     dy = yg[1] - yg[0]
     r = (y - yg[0]) / dy
@@ -39,44 +78,58 @@ def _interp_rows(tab, y, out):
         i0 = ny - 2
     fr = r - i0
     for q in range(out.shape[0]):
-        row = tab[q + 1]
+        row = tab[TAB_GRID + 1 + q]
         out[q] = row[i0] * (1.0 - fr) + row[i0 + 1] * fr
 
 
 @njit(cache=True)
-def _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd):
+def _spatial_forces(u, v, qb, qbd, t, f, fb, L, LW, xd):
     """Add the spatial forces to f (full state) and fb (bridge modal forces).
 
-    Call after the vertical ``_forces`` (contact off), which has set f[:n_v] and fb.
+    L: :class:`ttb.coupled.lateral_layout.LateralData`, LW: its work arrays
+    (:class:`ttb.coupled.lateral_layout.LateralWork`; the wheel records LW.wheel_out), xd:
+    the yaw dampers' internal displacements. Call after the vertical ``_forces`` (contact off),
+    which has set f[:n_v] and fb.
     """
-    (ic, le_ptr, le_dof, le_bp, bl_ptr, bl_mode, fy_ptr, fy_dof, fy_bp, ws_base, ws_tab,
-     md_ptr, md_dof, st_ptr, st_dof, axes, fold_j) = IS
-    (sc, le_coef, le_k, le_c, le_bpc, bl_val, fy_coef, ry_w2, ry_c, rt_w2, rt_c, ws_x0, ws_G,
-     ws_gyro, ws_omega, md_coef, md_par, st_coef, st_par, tabs, irr_z, irr_y, fold_s) = FS
-    (wpl, wpld, Fpl, bA, bB, bC, yS, pS, pdS, Fys, th, c2, s1, s0, acc, frc, row, wout,
-     md_e) = WS
-    n_v = ic[0]
-    N = ic[1]
-    nm = ic[2]
-    roff = ic[3]
-    yoff = ic[4]
-    toff = ic[5]
-    nws = ic[6]
-    speed = sc[0]
-    scale = sc[1]
-    scale_t = sc[2]
-    kfy = sc[3]
-    cfy = sc[4]
-    ktv = sc[5]
-    ctv = sc[6]
-    af = sc[7]
-    hsc = sc[8]
-    irr_dx = sc[9]
-    rail_L = sc[10]
-    mu = sc[11]
-    gsh = sc[12]
-    estar = sc[13]
-    md_lin = sc[14]
+    le_ptr, le_dof, le_coef, le_bp, le_bpc, le_k, le_c = (L.le_ptr, L.le_dof, L.le_coef,
+                                                          L.le_bp, L.le_bpc, L.le_k, L.le_c)
+    bl_ptr, bl_mode, bl_val = L.bl_ptr, L.bl_mode, L.bl_val
+    fy_ptr, fy_dof, fy_coef, fy_bp = L.fy_ptr, L.fy_dof, L.fy_coef, L.fy_bp
+    ry_w2, ry_c, rt_w2, rt_c = L.ry_w2, L.ry_c, L.rt_w2, L.rt_c
+    fold_j, fold_s, axes = L.fold_j, L.fold_s, L.fft_axes
+    ws_base, ws_tab, ws_x0, ws_G, ws_gyro, ws_omega = (L.ws_base, L.ws_tab, L.ws_x0, L.ws_G,
+                                                       L.ws_gyro, L.ws_omega)
+    md_ptr, md_dof, md_coef, md_par = L.md_ptr, L.md_dof, L.md_coef, L.md_par
+    st_ptr, st_dof, st_coef, st_par = L.st_ptr, L.st_dof, L.st_coef, L.st_par
+    tabs, irr_z, irr_y = L.tabs, L.irr_z, L.irr_y
+    wpl, wpld, Fpl = LW.bpl_w, LW.bpl_wd, LW.bpl_force
+    bA, bB, bC = LW.buf_a, LW.buf_b, LW.buf_c
+    yS, pS, pdS, Fys = LW.pad_y, LW.roll_s, LW.roll_sd, LW.pad_force
+    c2, s1, s0 = LW.cheb_c2, LW.cheb_s1, LW.cheb_s0
+    acc, frc, row, wout, md_e = LW.rail_at, LW.frc, LW.row, LW.wheel_out, LW.md_e
+    n_v = L.sizes.n_v
+    N = L.sizes.n_supports
+    nm = L.sizes.n_modes
+    roff = L.sizes.rail_off
+    yoff = L.sizes.lat_off
+    toff = L.sizes.tor_off
+    nws = L.sizes.n_wheelsets
+    sc = L.consts
+    speed = sc.speed
+    scale = sc.rail_scale
+    scale_t = sc.tor_scale
+    kfy = sc.k_fastener_lat
+    cfy = sc.c_fastener_lat
+    ktv = sc.k_fastener_tor
+    ctv = sc.c_fastener_tor
+    af = sc.pad_height
+    hsc = sc.shear_centre_depth
+    irr_dx = sc.irr_dx
+    rail_L = sc.rail_length
+    mu = sc.friction
+    gsh = sc.shear_modulus
+    estar = sc.e_star
+    md_lin = sc.yaw_damper_linear
     n_irr = irr_z.shape[1]
     nexp = u.shape[0]
     for i in range(n_v, nexp):
@@ -93,9 +146,9 @@ def _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd):
         for j in range(md_ptr[e], md_ptr[e + 1]):
             ee += md_coef[j] * u[md_dof[j]]
         md_e[e] = ee
-        fe = md_par[e, 0] * (ee - xd[e])
+        fe = md_par[e, MD_K_SERIES] * (ee - xd[e])
         if md_lin == 0.0:
-            fs = md_par[e, 2]
+            fs = md_par[e, MD_F_SAT]
             if fe > fs:
                 fe = fs
             elif fe < -fs:
@@ -108,12 +161,12 @@ def _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd):
         ee = 0.0
         for j in range(st_ptr[e], st_ptr[e + 1]):
             ee += st_coef[j] * u[st_dof[j]]
-        cl = st_par[e, 0]
+        cl = st_par[e, ST_CLEARANCE]
         fe = 0.0
         if ee > cl:
-            fe = st_par[e, 1] * (ee - cl)
+            fe = st_par[e, ST_K] * (ee - cl)
         elif ee < -cl:
-            fe = st_par[e, 1] * (ee + cl)
+            fe = st_par[e, ST_K] * (ee + cl)
         if fe != 0.0:
             for j in range(st_ptr[e], st_ptr[e + 1]):
                 f[st_dof[j]] -= fe * st_coef[j]
@@ -198,13 +251,14 @@ def _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd):
     # Chebyshev recurrence into S (n_modes x wheelsets); the six rail fields (vertical, lateral,
     # torsion; displacement and velocity) under the wheels are G6 S and the modal forces S F3
     # (BLAS).
-    Ssp0, _Ssp1, G6, R60, R61, F30, F31, Fm = WB
+    G6, Fm = LW.g6, LW.fm
+    R60, R61, F30, F31 = LW.r6_left, LW.r6_right, LW.f3_left, LW.f3_right
     nw = 2 * nws
     kth = math.pi / rail_L
-    kcy = ic[7]
-    kct = ic[8]
+    kcy = L.sizes.creep_modes_lat
+    kct = L.sizes.creep_modes_tor
     # both wheels of a wheelset are at the same x: one table serves both rails
-    S = Ssp0
+    S = LW.sines
     for j in range(nws):
         tt = kth * (ws_x0[j] + speed * t)
         c2[j] = 2.0 * math.cos(tt)
@@ -222,28 +276,28 @@ def _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd):
         iy = yoff + sd * nm
         it = toff + sd * nm
         for k in range(nm):
-            G6[0, k] = u[iz + k]
-            G6[1, k] = v[iz + k]
-            G6[2, k] = u[iy + k]
-            G6[3, k] = v[iy + k] if k < kcy else 0.0
-            G6[4, k] = u[it + k]
-            G6[5, k] = v[it + k] if k < kct else 0.0
+            G6[RF_Z, k] = u[iz + k]
+            G6[RF_ZD, k] = v[iz + k]
+            G6[RF_Y, k] = u[iy + k]
+            G6[RF_YD, k] = v[iy + k] if k < kcy else 0.0
+            G6[RF_T, k] = u[it + k]
+            G6[RF_TD, k] = v[it + k] if k < kct else 0.0
         np.dot(G6, S, R6)
         for j in range(nws):
             w = 2 * j + sd
-            for q in range(6):
+            for q in range(RF_SIZE):
                 acc[w, q] = R6[q, j]
     for w in range(nw):
         iws = w >> 1
         sd = w & 1
         sgn = -1.0 if sd == 0 else 1.0
         b = ws_base[iws]
-        zr = scale * acc[w, 0]
-        zrd = scale * acc[w, 1]
-        yr = scale * acc[w, 2]
-        yrd = scale * acc[w, 3]
-        pr = scale_t * acc[w, 4]
-        prd = scale_t * acc[w, 5]
+        zr = scale * acc[w, RF_Z]
+        zrd = scale * acc[w, RF_ZD]
+        yr = scale * acc[w, RF_Y]
+        yrd = scale * acc[w, RF_YD]
+        pr = scale_t * acc[w, RF_T]
+        prd = scale_t * acc[w, RF_TD]
         x = ws_x0[iws] + speed * t
         i0, fr = grid_point(x, irr_dx, n_irr)
         zi = irr_z[sd, i0] * (1.0 - fr) + irr_z[sd, i0 + 1] * fr
@@ -254,13 +308,13 @@ def _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd):
         psw = u[b + 3]
         yrel = Yw - (yr + hsc * pr + yi)
         _interp_rows(tabs[ws_tab[iws]], yrel, row)
-        o = 2 + 11 * sd
-        dz_t = row[0]
-        ph_t = row[1]
-        eta = row[o]
-        rad = row[o + 1]
-        delta = row[o + 2]
-        es = sgn * row[o + 3]
+        o = TAB_SIDE + TAB_SIDE_STRIDE * sd
+        dz_t = row[TAB_DZ]
+        ph_t = row[TAB_PHI]
+        eta = row[o + TAB_ETA]
+        rad = row[o + TAB_R]
+        delta = row[o + TAB_DELTA]
+        es = sgn * row[o + TAB_U]
         hs = dz_t + eta * ph_t
         dZ = Zw + eta * phw - hs - (zr + es * pr) - zi
         alpha = delta - sgn * phw
@@ -273,9 +327,11 @@ def _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd):
         Nn = 0.0
         if dN > 0.0:
             Nn = hertz_force(dN, ws_G[iws])
-            a_, b_ = hertz_semi_axes_nb(Nn, row[o + 4], row[o + 5], row[o + 6], estar)
-            f11, f22, f23, f33 = creep_coefficients_nb(a_, b_, gsh, row[o + 7], row[o + 8],
-                                                       row[o + 9], row[o + 10])
+            a_, b_ = hertz_semi_axes_nb(Nn, row[o + TAB_APB], row[o + TAB_M], row[o + TAB_N],
+                                        estar)
+            f11, f22, f23, f33 = creep_coefficients_nb(a_, b_, gsh, row[o + TAB_C11],
+                                                       row[o + TAB_C22], row[o + TAB_C23],
+                                                       row[o + TAB_C33])
             xx, xy, xs = creepages_nb(speed, sgn, eta, rad, alpha, v[b], v[b + 1], phw,
                                       v[b + 2], psw, v[b + 3], ws_omega[iws], yrd, zrd, prd,
                                       es, -hsc)
@@ -286,30 +342,30 @@ def _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd):
         f[b + 1] += FZ
         f[b + 2] += eta * FZ - rad * FY + MX
         f[b + 3] += -eta * FX + MZ
-        frc[w, 0] = -FZ
-        frc[w, 1] = -FY
-        frc[w, 2] = -es * FZ - hsc * FY - MX
-        wout[w, 0] = -FZ
-        wout[w, 1] = -FY
-        wout[w, 2] = Nn
-        wout[w, 3] = FX
-        wout[w, 4] = zr
-        wout[w, 5] = yrel
+        frc[w, RL_Z] = -FZ
+        frc[w, RL_Y] = -FY
+        frc[w, RL_T] = -es * FZ - hsc * FY - MX
+        wout[w, OUT_P] = -FZ
+        wout[w, OUT_Q] = -FY
+        wout[w, OUT_N] = Nn
+        wout[w, OUT_FX] = FX
+        wout[w, OUT_ZR] = zr
+        wout[w, OUT_YREL] = yrel
     for sd in range(2):
         F3 = F30 if sd == 0 else F31
         for j in range(nws):
             w = 2 * j + sd
-            F3[j, 0] = scale * frc[w, 0]
-            F3[j, 1] = scale * frc[w, 1]
-            F3[j, 2] = scale_t * frc[w, 2]
+            F3[j, RL_Z] = scale * frc[w, RL_Z]
+            F3[j, RL_Y] = scale * frc[w, RL_Y]
+            F3[j, RL_T] = scale_t * frc[w, RL_T]
         np.dot(S, F3, Fm)
         iz = roff + sd * nm
         iy = yoff + sd * nm
         it = toff + sd * nm
         for k in range(nm):
-            f[iz + k] += Fm[k, 0]
-            f[iy + k] += Fm[k, 1]
-            f[it + k] += Fm[k, 2]
+            f[iz + k] += Fm[k, RL_Z]
+            f[iy + k] += Fm[k, RL_Y]
+            f[it + k] += Fm[k, RL_T]
     # bridge modal forces from the lateral deck-point forces
     for p in range(nbp):
         fp = Fpl[p]
@@ -319,21 +375,27 @@ def _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd):
 
 
 @njit(cache=True)
-def _eval_all(u, v, qb, qbd, t, f, fb, I, F, W, W2, V2, w_lr, IS, FS, WS, WB, xd, stats,
-              n_v):
-    _forces(u[:n_v], v[:n_v], qb, qbd, t, f[:n_v], fb, I, F, W, W2, V2, w_lr, False, stats)
-    _spatial_forces(u, v, qb, qbd, t, f, fb, IS, FS, WS, WB, xd)
+def _eval_all(u, v, qb, qbd, t, f, fb, M, W, L, LW, xd, stats):
+    """Forces of the spatial model: the vertical routine on the vertical DOFs (contact off;
+    M, W: :mod:`ttb.coupled.layout`), then the spatial one (L, LW:
+    :mod:`ttb.coupled.lateral_layout`)."""
+    n_v = L.sizes.n_v
+    _forces(u[:n_v], v[:n_v], qb, qbd, t, f[:n_v], fb, M, W, False, stats)
+    _spatial_forces(u, v, qb, qbd, t, f, fb, L, LW, xd)
 
 
 @njit(cache=True)
 def _advance_maxwell(xd, md_e, md_par, dt, linear):
+    """Internal displacements xd of the yaw dampers (Maxwell: series spring, damper) over
+    one step at the elongations md_e, saturated at the force md_par[:, MD_F_SAT] unless
+    ``linear``."""
     for e in range(xd.shape[0]):
-        ks = md_par[e, 0]
-        c = md_par[e, 1]
+        ks = md_par[e, MD_K_SERIES]
+        c = md_par[e, MD_C]
         ee = md_e[e]
         x = ee - (ee - xd[e]) * math.exp(-ks * dt / c)
         if linear == 0.0:
-            fs = md_par[e, 2]
+            fs = md_par[e, MD_F_SAT]
             if ks * (ee - x) > fs:
                 x = ee - fs / ks
             elif ks * (ee - x) < -fs:

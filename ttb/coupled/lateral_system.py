@@ -14,6 +14,14 @@ from ..config import ConfigError
 from ..contact_geometry import COL, contact_table
 from ..spatial_options import SpatialOptions
 from .lateral_forces import _eval_all
+from .lateral_layout import (
+    LateralConsts,
+    LateralData,
+    LateralSizes,
+    LateralWork,
+    lateral_work,
+)
+from .layout import STAT_SIZE
 from .options import SolverOptions
 from .rail_geometry import fade_in
 from .sparse import _csr
@@ -104,7 +112,8 @@ def spatial_active_mask() -> np.ndarray:
 
 @dataclass
 class SpatialSystem:
-    """The vertical system plus the spatial arrays (plain arrays for the kernels)."""
+    """The vertical system plus the spatial arrays: ``data`` (:class:`LateralData`) and
+    ``work`` (:class:`LateralWork`) for the kernels."""
 
     vsys: System
     n_v: int
@@ -114,10 +123,8 @@ class SpatialSystem:
     loff: int
     mass: np.ndarray
     inv_m: np.ndarray
-    IS: tuple
-    FS: tuple
-    WS: tuple
-    WB: tuple
+    data: LateralData
+    work: LateralWork
     n_md: int
     tables: list
     ws_info: list
@@ -315,18 +322,9 @@ def build_spatial(bridge_params, vehicles, track, speed_ms: float, options: Solv
     tabs = np.ascontiguousarray(tabs)
 
     # rail geometry: vertical (from the vertical system) and lateral
-    Fv = vs.F
-    # positional use of the vertical system's arrays (ttb.solver.build_system): fail loudly if
-    # that layout changes
-    nm_v = vs.rails.n_modes
-    if not (Fv[12].ndim == 1 and Fv[12].shape == Fv[13].shape and Fv[15].shape[0] >= 6
-            and Fv[6].shape == (nm_v,) and vs.I[8].shape == (nm_v,)
-            and vs.I[8].dtype == np.int64 and vs.I[13].shape == (1,)
-            and float(Fv[15][5]) == geo.rail_length_m):
-        raise RuntimeError("ttb.spatial: the vertical system's array layout (ttb.solver) "
-                           "changed; update build_spatial")
-    irr_z = np.vstack([Fv[12], Fv[13]])
-    dx = float(Fv[15][4])
+    Mv = vs.data
+    irr_z = np.vstack([Mv.irr_left, Mv.irr_right])
+    dx = Mv.consts.irr_dx
     xg = np.arange(irr_z.shape[1]) * dx
     yL = np.zeros_like(xg)
     yR = np.zeros_like(xg)
@@ -347,32 +345,39 @@ def build_spatial(bridge_params, vehicles, track, speed_ms: float, options: Solv
     irr_z = np.ascontiguousarray(irr_z)
 
     nws = len(ws_info)
-    nw = 2 * nws
     kv = float(fa.k_vertical.value)
     cv = float(fa.c_vertical.value)
     bt = sop.rail_torsion_b_m
     e_star = sop.young_Pa / (2.0 * (1.0 - sop.poisson**2))
-    sc = np.array([speed_ms, vs.rails.scale, scale_t, float(fa.k_lateral.value),
-                   float(fa.c_lateral.value), kv * bt * bt, cv * bt * bt, sop.rail_torsion_a_m,
-                   sop.rail_shear_centre_depth_m, dx, L, sop.friction, sop.shear_modulus_Pa,
-                   e_star, 1.0 if sop.yaw_damper_linear else 0.0])
-    ic = np.array([n_v, N, nm, vs.rail_off, yoff, toff, nws, nm, nm], dtype=np.int64)
-    I_v = vs.I
-    IS = (ic, le_ptr, le_dof, le_bp, bl_ptr, bl_mode, fy_ptr, fy_dof, fy_bp,
-          np.array([w["base"] for w in ws_info], dtype=np.int64),
-          np.array([w["tab"] for w in ws_info], dtype=np.int64),
-          md_ptr, md_dof, st_ptr, st_dof, I_v[13], I_v[8])
-    FS = (sc, le_coef, le_k, le_c, le_bpc, bl_val, fy_coef, ry_w2, ry_c, rt_w2, rt_c,
-          np.array([w["x0"] for w in ws_info]), np.array([w["G"] for w in ws_info]),
-          np.array([w["gyro"] for w in ws_info]), np.array([w["omega"] for w in ws_info]),
-          md_coef, md_par, st_coef, st_par, tabs, irr_z, irr_y, Fv[6])
-    WS = (np.zeros(nbp), np.zeros(nbp), np.zeros(nbp), np.zeros(N), np.zeros(N), np.zeros(N),
-          np.zeros(N), np.zeros(N), np.zeros(N), np.zeros(N), np.zeros(nw), np.zeros(nw),
-          np.zeros(nw), np.zeros(nw), np.zeros((nw, 6)), np.zeros((nw, 3)),
-          np.zeros(2 + 2 * 11), np.zeros((nw, 6)), np.zeros(len(md_rows)))
-
-    WB = (np.zeros((nm, nws)), np.zeros((1, 1)), np.zeros((6, nm)), np.zeros((6, nws)),
-          np.zeros((6, nws)), np.zeros((nws, 3)), np.zeros((nws, 3)), np.zeros((nm, 3)))
+    consts = LateralConsts(
+        speed=float(speed_ms), rail_scale=float(vs.rails.scale), tor_scale=float(scale_t),
+        k_fastener_lat=float(fa.k_lateral.value), c_fastener_lat=float(fa.c_lateral.value),
+        k_fastener_tor=float(kv * bt * bt), c_fastener_tor=float(cv * bt * bt),
+        pad_height=float(sop.rail_torsion_a_m),
+        shear_centre_depth=float(sop.rail_shear_centre_depth_m), irr_dx=float(dx),
+        rail_length=float(L), friction=float(sop.friction),
+        shear_modulus=float(sop.shear_modulus_Pa), e_star=float(e_star),
+        yaw_damper_linear=1.0 if sop.yaw_damper_linear else 0.0)
+    sizes = LateralSizes(n_v=int(n_v), n_supports=int(N), n_modes=int(nm),
+                         rail_off=int(vs.rail_off), lat_off=int(yoff), tor_off=int(toff),
+                         n_wheelsets=int(nws), creep_modes_lat=int(nm), creep_modes_tor=int(nm))
+    data = LateralData(
+        sizes=sizes, consts=consts,
+        le_ptr=le_ptr, le_dof=le_dof, le_coef=le_coef, le_bp=le_bp, le_bpc=le_bpc, le_k=le_k,
+        le_c=le_c, bl_ptr=bl_ptr, bl_mode=bl_mode, bl_val=bl_val,
+        fy_ptr=fy_ptr, fy_dof=fy_dof, fy_coef=fy_coef, fy_bp=fy_bp,
+        ry_w2=ry_w2, ry_c=ry_c, rt_w2=rt_w2, rt_c=rt_c, fold_j=Mv.fold_j, fold_s=Mv.fold_s,
+        fft_axes=Mv.fft_axes,
+        ws_base=np.array([w["base"] for w in ws_info], dtype=np.int64),
+        ws_tab=np.array([w["tab"] for w in ws_info], dtype=np.int64),
+        ws_x0=np.array([w["x0"] for w in ws_info], dtype=float),
+        ws_G=np.array([w["G"] for w in ws_info], dtype=float),
+        ws_gyro=np.array([w["gyro"] for w in ws_info], dtype=float),
+        ws_omega=np.array([w["omega"] for w in ws_info], dtype=float),
+        md_ptr=md_ptr, md_dof=md_dof, md_coef=md_coef, md_par=md_par,
+        st_ptr=st_ptr, st_dof=st_dof, st_coef=st_coef, st_par=st_par,
+        tabs=tabs, irr_z=irr_z, irr_y=irr_y)
+    work = lateral_work(nbp, N, nws, nm, len(md_rows))
     # monitors: deck centroid lateral displacement; lateral deck acceleration (deck top at the
     # track; low-passed at the span's band in lateral_indices) at the vertical model's point
     # rows, zero on its modal rows
@@ -381,7 +386,7 @@ def build_spatial(bridge_params, vehicles, track, speed_ms: float, options: Solv
     mv = np.vstack([bm.shapes(xs, "v")[:, keep], pad])
     ma = np.vstack([(bm.shapes(xs, "v") + Hb * bm.shapes(xs, "theta"))[:, keep], pad])
     return SpatialSystem(vsys=vs, n_v=n_v, n_exp=n_exp, yoff=yoff, toff=toff, loff=loff,
-                         mass=mass, inv_m=inv_m, IS=IS, FS=FS, WS=WS, WB=WB,
+                         mass=mass, inv_m=inv_m, data=data, work=work,
                          n_md=len(md_rows),
                          tables=tables, ws_info=ws_info, mon_v=np.ascontiguousarray(mv),
                          mon_va=np.ascontiguousarray(ma), options=sop)
@@ -392,12 +397,11 @@ def eval_forces(ss: SpatialSystem, u, v, qb, qbd, t: float = 0.0, xd=None):
     f = np.zeros(ss.n_exp)
     fb = np.zeros(len(ss.vsys.bridge_omega))
     xd = np.zeros(ss.n_md) if xd is None else xd
-    stats = np.zeros(4)
+    stats = np.zeros(STAT_SIZE)
     vsys = ss.vsys
     _eval_all(np.ascontiguousarray(u, dtype=float), np.ascontiguousarray(v, dtype=float),
               np.ascontiguousarray(qb, dtype=float), np.ascontiguousarray(qbd, dtype=float),
-              float(t), f, fb, vsys.I, vsys.F, vsys.W, vsys.W2, vsys.V2, vsys.w_lr, ss.IS, ss.FS,
-              ss.WS, ss.WB, xd, stats, ss.n_v)
+              float(t), f, fb, vsys.data, vsys.work, ss.data, ss.work, xd, stats)
     return f, fb
 
 

@@ -16,10 +16,21 @@ from ..config import ConfigError
 from ..contact import contact_constant
 from ..deck import monitor_rows
 from ..track import TrackParams, build_structure, rail_modes, rail_profile
+from .layout import (
+    WIN_D0,
+    WIN_D1,
+    WIN_SIZE,
+    ZB_SIZE,
+    SideWork,
+    VerticalConsts,
+    VerticalData,
+    VerticalSizes,
+    VerticalWork,
+)
 from .options import SolverOptions
 from .rail_geometry import fade_in
 from .sparse import _csr
-from .window import _window_table, deck_bb, deck_bs_range
+from .window import _window_table, window_deck_ranges
 
 
 @dataclass
@@ -41,7 +52,9 @@ class Geometry:
 
 @dataclass
 class System:
-    """Everything the kernels need (plain arrays) plus the metadata for post-processing."""
+    """Everything the kernels need -- ``data`` (:class:`ttb.coupled.layout.VerticalData`) and
+    ``work`` (:class:`ttb.coupled.layout.VerticalWork`) -- plus the metadata for
+    post-processing."""
 
     geo: Geometry
     vehicles: list
@@ -55,13 +68,9 @@ class System:
     mass: np.ndarray
     inv_m: np.ndarray
     active: np.ndarray
-    I: tuple
-    F: tuple
-    W: tuple
+    data: VerticalData
+    work: VerticalWork
     wheel_info: list
-    W2: tuple = None
-    V2: tuple = None
-    w_lr: tuple = None
     wheel_static_N: np.ndarray = field(default=None)
     bridge_omega: np.ndarray = field(default=None)
     bridge_zeta: np.ndarray = field(default=None)
@@ -72,16 +81,13 @@ class System:
     mon_a: np.ndarray = field(default=None)
     speed_ms: float = 0.0
     y_track: float = 0.0
-    win0: np.ndarray = field(default=None)   # track window at t = 0 (I[16] moves in a run)
+    win0: np.ndarray = field(default=None)   # track window at t = 0 (data.win moves in a run)
 
     def reset_window(self) -> None:
         """Put the track window (and the deck elements' K_bb) back to their state at t = 0."""
         if self.win0 is not None:
-            I, F = self.I, self.F
-            I[16][:] = self.win0
-            deck_bb(I[16][6], I[16][7], I[2], I[20], F[21], F[2], F[3], I[23], I[24], F[19],
-                    F[20], I[27])
-            deck_bs_range(I[16][2], I[16][3], I[28], I[29], I[30])
+            self.data.win[:] = self.win0
+            window_deck_ranges(self.data)
 
 
 def _train_layout(vehicles) -> tuple[list, np.ndarray, float]:
@@ -310,13 +316,11 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
                   len(win_tab) - 1)
     win = np.array([i_start, Ng, *win_tab[i_start], len(win_tab) - 1, int(windowed)],
                    dtype=np.int64)
+    assert win.shape == (WIN_SIZE,)
     bb_act = np.zeros(nmb + 1, dtype=np.int64)
-    deck_bb(win[6], win[7], pe_ptr, pe_mode, pe_val, e_k, e_c, pp_ptr, pp_pos, bb_K, bb_C,
-            bb_act)
-    deck_bs_range(win[2], win[3], bs_ptr, bs_col, bs_rng)
     # DOFs outside the window at t = 0 stay at rest and out of the static problem
-    active[struct_off:win[2]] = False
-    active[win[3]:] = False
+    active[struct_off:win[WIN_D0]] = False
+    active[win[WIN_D1]:] = False
 
     # rail geometry: irregularity (faded in) + settlement + extra profile
     if irregularity is not None:
@@ -348,29 +352,47 @@ def build_system(bridge_params, vehicles, track: TrackParams, speed_ms: float,
     kf = float(track.fastener.k_vertical.value)
     cf = float(track.fastener.c_vertical.value)
     nw = len(wheel_rows)
-    sc = np.array([rails.scale, kf, cf, float(speed_ms), dx, Lr, d, opt.rail_margin_m, x_lead])
-    ic = np.array([N, nm, rail_off, nw], dtype=np.int64)
-    I = (sb_ptr, sb_col, pe_ptr, fl_ptr, fl_dof, fl_bp, bp_ptr, bp_mode, rails.fold_j,
-         np.array([w["z"] for w in wheel_rows], dtype=np.int64),
-         np.array([w["roll"] for w in wheel_rows], dtype=np.int64),
-         np.array([w["side"] for w in wheel_rows], dtype=np.int64), ic,
-         np.zeros(1, dtype=np.int64), lk_ptr, lk_col, win, win_tab, rl_ptr, rl_mode, pe_mode,
-         bb_ptr, bb_col, pp_ptr, pp_pos, en_ptr, en_col, bb_act, bs_ptr, bs_col, bs_rng)
-    F = (sb_K, sb_C, e_k, e_c, fl_coef, bp_val, rails.fold_s.astype(float),
-         rails.omega**2, rail_c, np.array([w["y"] for w in wheel_rows]),
-         np.array([w["x0"] for w in wheel_rows]), np.array([w["G"] for w in wheel_rows]),
-         zL, zR, gvec, sc, lk_K, lk_C, rl_val, bb_K, bb_C, pe_val, en_val, bs_K, bs_C)
-    W = (np.zeros(nbp), np.zeros(nbp), np.zeros(nbp), np.zeros(N), np.zeros(N), np.zeros(nw),
-         np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(nw), np.zeros(12))
     wl = np.array([i for i, w in enumerate(wheel_rows) if w["side"] == 0], dtype=np.int64)
     wr = np.array([i for i, w in enumerate(wheel_rows) if w["side"] == 1], dtype=np.int64)
-    W2 = (np.zeros((nm, len(wl))), np.zeros((nm, len(wr))))
-    V2 = tuple(np.zeros(len(ix)) for ix in (wl, wl, wl, wl, wr, wr, wr, wr)) + (
-        np.zeros(nm), np.zeros(nm), np.zeros(len(wl)), np.zeros(len(wr)))
+    data = VerticalData(
+        sizes=VerticalSizes(n_supports=int(N), n_modes=int(nm), rail_off=int(rail_off),
+                            n_wheels=int(nw)),
+        consts=VerticalConsts(rail_scale=float(rails.scale), k_fastener=kf, c_fastener=cf,
+                              speed=float(speed_ms), irr_dx=float(dx), rail_length=float(Lr),
+                              spacing=float(d), margin=float(opt.rail_margin_m),
+                              x_lead0=float(x_lead)),
+        lin_ptr=lk_ptr, lin_col=lk_col, lin_K=lk_K, lin_C=lk_C,
+        sb_ptr=sb_ptr, sb_col=sb_col, sb_K=sb_K, sb_C=sb_C,
+        bs_ptr=bs_ptr, bs_col=bs_col, bs_K=bs_K, bs_C=bs_C, bs_range=bs_rng,
+        bb_ptr=bb_ptr, bb_col=bb_col, bb_K=bb_K, bb_C=bb_C, bb_active=bb_act,
+        el_ptr=pe_ptr, el_mode=pe_mode, el_val=pe_val, el_k=e_k, el_c=e_c,
+        el_pair_ptr=pp_ptr, el_pair_pos=pp_pos,
+        follow_ptr=en_ptr, follow_col=en_col, follow_val=en_val,
+        fastener_ptr=fl_ptr, fastener_dof=fl_dof, fastener_coef=fl_coef, fastener_bp=fl_bp,
+        bp_ptr=bp_ptr, bp_mode=bp_mode, bp_val=bp_val,
+        fold_j=rails.fold_j, fold_s=rails.fold_s.astype(float), rail_w2=rails.omega**2,
+        rail_c=rail_c, fft_axes=np.zeros(1, dtype=np.int64),
+        wheel_z=np.array([w["z"] for w in wheel_rows], dtype=np.int64),
+        wheel_roll=np.array([w["roll"] for w in wheel_rows], dtype=np.int64),
+        wheel_side=np.array([w["side"] for w in wheel_rows], dtype=np.int64),
+        wheel_y=np.array([w["y"] for w in wheel_rows], dtype=float),
+        wheel_x0=np.array([w["x0"] for w in wheel_rows], dtype=float),
+        wheel_G=np.array([w["G"] for w in wheel_rows], dtype=float),
+        wheels_by_side=(wl, wr),
+        irr_left=zL, irr_right=zR, gravity=gvec,
+        win=win, win_tab=win_tab, rl_ptr=rl_ptr, rl_mode=rl_mode, rl_val=rl_val)
+    window_deck_ranges(data)
+    work = VerticalWork(
+        bp_w=np.zeros(nbp), bp_wd=np.zeros(nbp), bp_force=np.zeros(nbp), buf_a=np.zeros(N),
+        buf_b=np.zeros(N), wheel_P=np.zeros(nw), wheel_zr=np.zeros(nw), zb=np.zeros(ZB_SIZE),
+        sides=tuple(SideWork(sines=np.zeros((nm, len(ix))), force=np.zeros(len(ix)),
+                             cheb_c2=np.zeros(len(ix)), cheb_s0=np.zeros(len(ix)),
+                             cheb_s1=np.zeros(len(ix)), modal=np.zeros(nm),
+                             rail_q=np.zeros(len(ix))) for ix in (wl, wr)))
     sys_ = System(geo=geo, vehicles=vps, veh_offsets=offs, bridge=bm, rails=rails, structure=S,
                   win0=win.copy(),
                   n_exp=n_exp, rail_off=rail_off, struct_off=struct_off, mass=mass, inv_m=inv_m,
-                  active=active, I=I, F=F, W=W, W2=W2, V2=V2, w_lr=(wl, wr),
+                  active=active, data=data, work=work,
                   wheel_info=wheel_rows, speed_ms=float(speed_ms),
                   y_track=ecc)
     sys_.bridge_omega = bm.omega[keep]

@@ -7,6 +7,16 @@ import numpy as np
 import rocket_fft  # noqa: F401  (registers the FFT low-level interface for numba)
 from numba import njit
 
+from .layout import (
+    BB_COUNT,
+    WIN_D0,
+    WIN_D1,
+    WIN_E0,
+    WIN_E1,
+    WIN_I0,
+    WIN_N_ROUTE,
+    WIN_RANGES,
+)
 from .sparse import lower_point, rail_line_point
 
 
@@ -24,7 +34,7 @@ def deck_bs_range(d0, d1, bs_ptr, bs_col, bs_rng):
 def deck_bb(e0, e1, pe_ptr, pe_mode, pe_val, e_k, e_c, pp_ptr, pp_pos, bb_K, bb_C, bb_act):
     """K_bb, C_bb of the track-deck elements e0..e1-1 on the bridge modes: sum of
     k_e (b phi_e)(b phi_e)^T (eqs 32-34), into the fixed CSR pattern (positions pp_pos);
-    bb_act = [count, modes touched...] (the rows the force routine visits)."""
+    bb_act = [count (slot BB_COUNT), modes touched...] (the rows the force routine visits)."""
     for j in range(bb_K.shape[0]):
         bb_K[j] = 0.0
         bb_C[j] = 0.0
@@ -36,9 +46,9 @@ def deck_bb(e0, e1, pe_ptr, pe_mode, pe_val, e_k, e_c, pp_ptr, pp_pos, bb_K, bb_
     cnt = 0
     for m in range(nmb):
         if touched[m]:
-            bb_act[1 + cnt] = m
+            bb_act[BB_COUNT + 1 + cnt] = m
             cnt += 1
-    bb_act[0] = cnt
+    bb_act[BB_COUNT] = cnt
     for e in range(e0, e1):
         q = pp_ptr[e]
         for ja in range(pe_ptr[e], pe_ptr[e + 1]):
@@ -51,7 +61,17 @@ def deck_bb(e0, e1, pe_ptr, pe_mode, pe_val, e_k, e_c, pp_ptr, pp_pos, bb_K, bb_
 
 
 @njit(cache=True)
-def _shift_window(u, v, a, a_prev, qb, qbd, qbdd, I, F, W):
+def window_deck_ranges(M):
+    """K_bb of the window's deck elements and the K_bs ranges of its structure DOFs
+    (:class:`ttb.coupled.layout.VerticalData` ``M``) for the window position in ``M.win``."""
+    win = M.win
+    deck_bb(win[WIN_E0], win[WIN_E1], M.el_ptr, M.el_mode, M.el_val, M.el_k, M.el_c,
+            M.el_pair_ptr, M.el_pair_pos, M.bb_K, M.bb_C, M.bb_active)
+    deck_bs_range(win[WIN_D0], win[WIN_D1], M.bs_ptr, M.bs_col, M.bs_range)
+
+
+@njit(cache=True)
+def _shift_window(u, v, a, a_prev, qb, qbd, qbdd, M, W):
     """Move the track window one support bay ahead (module docstring, "Track window").
 
     The rail state (u, v) is taken to the supports (DST-I), shifted by one bay, the entering
@@ -61,25 +81,23 @@ def _shift_window(u, v, a, a_prev, qb, qbd, qbdd, I, F, W):
     support values when n_modes = N. The structure/deck ranges of the new position come from
     the window table; structure DOFs entering the window start in the static follow of the deck
     (displacement, velocity, acceleration: E q_b, E q_b', E q_b'') and the deck elements' K_bb
-    is re-summed when its element range changes."""
-    fl_ptr, fl_dof, fl_bp = I[3], I[4], I[5]
-    bp_ptr, bp_mode = I[6], I[7]
-    ic = I[12]
-    axes = I[13]
-    win = I[16]
-    win_tab = I[17]
-    fl_coef = F[4]
-    bp_val = F[5]
-    rl_ptr, rl_mode = I[18], I[19]
-    rl_val = F[18]
-    scale = F[15][0]
-    bufA = W[3]
-    bufB = W[4]
-    N = ic[0]
-    nm = ic[1]
-    roff = ic[2]
-    i0 = win[0]
-    Ng = win[1]
+    is re-summed when its element range changes. M: :class:`ttb.coupled.layout.VerticalData`,
+    W: :class:`ttb.coupled.layout.VerticalWork`."""
+    fl_ptr, fl_dof, fl_coef, fl_bp = M.fastener_ptr, M.fastener_dof, M.fastener_coef, \
+        M.fastener_bp
+    bp_ptr, bp_mode, bp_val = M.bp_ptr, M.bp_mode, M.bp_val
+    axes = M.fft_axes
+    win = M.win
+    win_tab = M.win_tab
+    rl_ptr, rl_mode, rl_val = M.rl_ptr, M.rl_mode, M.rl_val
+    scale = M.consts.rail_scale
+    bufA = W.buf_a
+    bufB = W.buf_b
+    N = M.sizes.n_supports
+    nm = M.sizes.n_modes
+    roff = M.sizes.rail_off
+    i0 = win[WIN_I0]
+    Ng = win[WIN_N_ROUTE]
     half = 0.5 * scale
     inv = 1.0 / ((N + 1.0) * scale)
     for s in range(2):
@@ -118,15 +136,15 @@ def _shift_window(u, v, a, a_prev, qb, qbd, qbdd, I, F, W):
             rocket_fft.dst(bufA, bufB, axes, 1, 1.0, False, 1)
             for k in range(nm):
                 x[ro + k] = bufB[k] * inv
-    win[0] = i0 + 1
+    win[WIN_I0] = i0 + 1
     r = i0 + 1
-    d1_old = win[3]
-    e0_old = win[6]
-    e1_old = win[7]
-    for j in range(6):
-        win[2 + j] = win_tab[r, j]
-    en_ptr, en_col, en_val = I[25], I[26], F[22]
-    for i in range(d1_old, win[3]):
+    d1_old = win[WIN_D1]
+    e0_old = win[WIN_E0]
+    e1_old = win[WIN_E1]
+    for j in range(WIN_RANGES):
+        win[WIN_D0 + j] = win_tab[r, j]
+    en_ptr, en_col, en_val = M.follow_ptr, M.follow_col, M.follow_val
+    for i in range(d1_old, win[WIN_D1]):
         zu = 0.0
         zv = 0.0
         za_ = 0.0
@@ -139,19 +157,18 @@ def _shift_window(u, v, a, a_prev, qb, qbd, qbdd, I, F, W):
         v[i] = zv
         a[i] = za_
         a_prev[i] = za_
-    if win[6] != e0_old or win[7] != e1_old:
-        deck_bb(win[6], win[7], I[2], I[20], F[21], F[2], F[3], I[23], I[24], F[19], F[20],
-                I[27])
-        deck_bs_range(win[2], win[3], I[28], I[29], I[30])
+    if win[WIN_E0] != e0_old or win[WIN_E1] != e1_old:
+        window_deck_ranges(M)
 
 
 def _window_table(S, Ng: int, N: int, d: float, struct_off: int, x_b0: float, x_b1: float,
                   whole_bridge: bool, windowed: bool, el_lo: np.ndarray, el_hi: np.ndarray
                   ) -> np.ndarray:
-    """Rows [d0, d1, p0, p1, e0, e1] for every window position i0 = 0..Ng - N: the explicit
-    DOFs of the track structure (global indices), the bridge points under the fasteners and
-    the track-deck elements (lowest/highest DOF el_lo/el_hi) evaluated while the rails span the
-    global supports i0..i0+N-1 (module docstring, "Track window").
+    """Rows [d0, d1, p0, p1, e0, e1] (the window's slots WIN_D0..WIN_E1) for every window
+    position i0 = 0..Ng - N: the explicit DOFs of the track structure (global indices), the
+    bridge points under the fasteners and the track-deck elements (lowest/highest DOF
+    el_lo/el_hi) evaluated while the rails span the global supports i0..i0+N-1 (module
+    docstring, "Track window").
 
     Evaluated: every structure DOF within the window (supports i0-1..i0+N) and, with
     ``whole_bridge``, all the time the whole track structure on the bridge. Structure DOFs and
