@@ -16,6 +16,9 @@ Scaling (2, 5, 10 spans; rail 573, 669, 832 m; load 1.5-1.7): loop 7.4, 12.9, 22
 225, 305, 377 us per step. The per-step cost grows with the rail (modes over the whole route,
 exponent ~1.4) and the number of steps with the route, so the loop time grows with exponent
 ~2.9 in rail length.
+Kernels on named structures (2026-12-17, shared 2-core machine, load 3.8-5, same session): R1
+wall 119.5 s (loop 103.6 s, process CPU 84.3 s) against 201.3 s (loop 172.0 s, CPU 98.3 s)
+with the positional tuples; indices bitwise identical. The rails still span the whole route.
 """
 
 from __future__ import annotations
