@@ -23,6 +23,15 @@ apply). The hand values:
   group, and the group is placed where the total is largest (scanned here every 1 cm,
   independently of ttb.design_loads' 0.1 m scan; the right end gives the same by symmetry).
 
+* LM71 deck twist (EN 1990 A2.4.4.2.2, gauge s = 1.435 m, base 3 m), with the library's track
+  eccentricity e = 2.5 m of box32_chn (one track of the double-track deck), so that every load P
+  is also a torque P e: with fork supports a torque T at a turns the section at x by
+  theta(x) = T x (L - a) / (G J L) for x <= a and T a (L - x) / (G J L) for x >= a (the
+  statically indeterminate bar fixed in torsion at both bearings); the twist of a base
+  [x0, x0 + 3] is s (theta(x0 + 3) - theta(x0)); the group and the unfavourable part of the
+  uniform load are placed as for the end rotation, for every base start every 0.1 m; then
+  times Phi2 as above, against t3 = 1.5 mm for a line speed above 200 km/h.
+
 Tolerance 0.5 %: the FE solution is exact at the nodes for Euler-Bernoulli beams; what
 remains is the load-position scan of 0.1 m (ttb.design_loads) and the rounding of printed
 values.
@@ -52,13 +61,12 @@ def _deflection_mid(L, EI, P, spacing, q):
     return point + uniform
 
 
-@pytest.fixture(scope="module")
-def chain(tmp_path_factory):
-    root = tmp_path_factory.mktemp("chain")
+def _chain(root, eccentric: bool):
     bridge = library.load("bridge", "box32_chn").with_n_spans(1)
     bd = bridge.model_dump(mode="json", exclude_none=True)
-    bd["track_eccentricity"] = {"value": 0.0, "unit": "m", "tag": "user",
-                                "source": "test: track on the girder axis"}
+    if not eccentric:
+        bd["track_eccentricity"] = {"value": 0.0, "unit": "m", "tag": "user",
+                                    "source": "test: track on the girder axis"}
     case = {"study": "chain", "model": "moving_load", "speed_kmh": 350.0, "bridge": bd,
             "train": "crh380a_8car", "track": "slab_crts2"}
     res = simulate(case)
@@ -76,6 +84,20 @@ def chain(tmp_path_factory):
     sec = bridge.section
     EI = float(sec.E.value) * float(sec.Iv.value)
     return summary, comp, html, span, EI
+
+
+@pytest.fixture(scope="module")
+def chain(tmp_path_factory):
+    return _chain(tmp_path_factory.mktemp("chain"), eccentric=False)
+
+
+@pytest.fixture(scope="module")
+def eccentric(tmp_path_factory):
+    summary, comp, html, span, _EI = _chain(tmp_path_factory.mktemp("ecc"), eccentric=True)
+    bridge = library.load("bridge", "box32_chn")
+    GJ = float(bridge.section.G.value) * float(bridge.section.J.value)
+    e = float(bridge.track_eccentricity.value)
+    return summary, comp, html, span, GJ, e
 
 
 def _row(comp, code, criterion):
@@ -136,4 +158,157 @@ def test_zk_end_rotation(chain):
     assert r["value"] == pytest.approx(theta, rel=5e-3)
     assert r["limit"] == pytest.approx(0.0015, rel=1e-12)  # slab_crts2: ballastless track
     assert r["status"] == ("pass" if theta <= 0.0015 else "fail")
+    assert r["title"] in html
+
+
+def _twist_max(L, GJ, e, P, spacing, q, s=1.435, base=3.0):
+    """Largest deck twist over ``base`` across the gauge ``s`` (m) of a simply supported span
+    with fork supports, under 4 x P at ``spacing`` and the unfavourable part of q beyond 0.8 m of
+    the outer loads, all at eccentricity e (torque P e)."""
+    xs = np.linspace(0.0, L, 6301)                       # uniform-load quadrature, 5 mm
+    w = np.full(xs.size, xs[1] - xs[0])
+    w[[0, -1]] *= 0.5
+
+    def theta(x, a):  # rotation at x per unit torque at a (0 outside the span)
+        a = np.asarray(a, dtype=float)
+        inside = (a >= 0) & (a <= L)
+        th = np.where(x <= a, x * (L - a), a * (L - x)) / (GJ * L)
+        return np.where(inside, th, 0.0)
+
+    groups = np.arange(-2.5 * spacing, L + 2.5 * spacing, 0.01)
+    loads = groups[:, None] + spacing * np.arange(4)[None, :]
+    best = 0.0
+    for x0 in np.arange(0.0, L - base + 1e-9, 0.1):
+        eta = s * e * (theta(x0 + base, xs) - theta(x0, xs))   # twist per unit load at xs
+        point = P * (s * e * (theta(x0 + base, loads) - theta(x0, loads))).sum(axis=1)
+        for sign in (1.0, -1.0):
+            pos = np.maximum(sign * eta, 0.0) * w
+            cum = np.concatenate([[0.0], np.cumsum(pos)])
+            lo = np.searchsorted(xs, loads[:, 0] - 0.8)
+            hi = np.searchsorted(xs, loads[:, -1] + 0.8)
+            udl = q * (cum[-1] - (cum[hi] - cum[lo]))
+            best = max(best, float(np.max(sign * point + udl)))
+    return best
+
+
+def test_lm71_twist_eccentric_track(eccentric):
+    summary, comp, html, L, GJ, e = eccentric
+    t = _twist_max(L, GJ, e, 250e3, 1.6, 80e3)
+    assert t > 1e-5  # the eccentric track twists the deck
+    assert summary["lm71_twist_mm_3m"].iloc[0] == pytest.approx(1e3 * t, rel=5e-3)
+    phi2 = min(1.67, max(1.0, 1.44 / (math.sqrt(L) - 0.2) + 0.82))
+    r = _row(comp, "en1990_a2", "twist_deck")
+    assert r["value"] == pytest.approx(1e3 * phi2 * t, rel=5e-3)
+    assert r["limit"] == pytest.approx(1.5)  # t3: line speed above 200 km/h
+    assert r["status"] == ("pass" if 1e3 * phi2 * t <= 1.5 else "fail")
+    assert r["title"] in html
+
+
+#: worked example of the deck acceleration: 12 axles of 170 kN every 18 m (the HSLM-A1 axle
+#: load and a coach length near its D), at 366 km/h, close to the resonance v = n0 d
+RES_AXLES = 12
+RES_LOAD_N = 170e3
+RES_SPACING_M = 18.0
+RES_SPEED_KMH = 366.0
+
+
+@pytest.fixture(scope="module")
+def resonant(tmp_path_factory):
+    root = tmp_path_factory.mktemp("resonant")
+    bridge = library.load("bridge", "box32_chn").with_n_spans(1)
+    bd = bridge.model_dump(mode="json", exclude_none=True)
+    bd["track_eccentricity"] = {"value": 0.0, "unit": "m", "tag": "user",
+                                "source": "test: track on the girder axis"}
+    train = {"name": "axles12", "description": "test: 12 equal axles", "kind": "axles",
+             "axles": {"positions_m": [RES_SPACING_M * k for k in range(RES_AXLES)],
+                       "loads_N": [RES_LOAD_N] * RES_AXLES, "source": "test", "tag": "user"}}
+    case = {"study": "resonant", "model": "moving_load", "speed_kmh": RES_SPEED_KMH,
+            "bridge": bd, "train": train, "track": "slab_crts2",
+            "options": {"n_modes": 1, "static_correction": False}}
+    res = simulate(case)
+    assert res.summary["status"] == "ok", res.summary["reason"]
+    out = root / "results" / "resonant"
+    cdir = out / "cases" / res.summary["case_id"]
+    write_result(res, cdir)
+    summary = aggregate([cdir / "summary.parquet"])
+    comp = check(summary, load_codes(["en1990_a2"]), design_speed_kmh=350)
+    summary.to_parquet(out / "summary.parquet")
+    write_compliance(comp, out / "compliance.parquet", metadata={"design_speed_kmh": 350})
+    info = render_report(out, out / "report" / "report.html", pdf=False, echo=lambda _m: None)
+    html = info["html"].read_text(encoding="utf-8")
+    return summary, comp, html, bridge
+
+
+def _forced(s, f, A, B, C1, C2, Om, w, wd, zeta):
+    """Displacement and velocity of the damped oscillator under f sin(Om s) from rest."""
+    e = np.exp(-zeta * w * s)
+    q = f * (A * np.sin(Om * s) + B * np.cos(Om * s)) + e * (
+        C1 * np.cos(wd * s) + C2 * np.sin(wd * s))
+    qd = f * Om * (A * np.cos(Om * s) - B * np.sin(Om * s)) + e * (
+        (-zeta * w * C1 + wd * C2) * np.cos(wd * s)
+        + (-zeta * w * C2 - wd * C1) * np.sin(wd * s))
+    return q, qd
+
+
+def _modal_acc_peak(L, m, EI, zeta, loads, positions, v, dt=2e-4):
+    """Peak |acceleration| (m/s^2) at mid-span of a simply supported beam, first mode only,
+    under constant forces crossing at speed v: each axle is the half-sine modal force
+    P sin(pi v tau / L) on the oscillator of modal mass m L / 2 during its passage tau in
+    [0, L/v], free vibration after; the responses of the axles add (linear system).
+    Closed form of the damped oscillator (particular + homogeneous part), evaluated on a grid
+    of step dt from the first axle's entry to two periods after the last axle's exit."""
+    w = math.pi**2 / L**2 * math.sqrt(EI / m)
+    wd = w * math.sqrt(1.0 - zeta**2)
+    Om = math.pi * v / L
+    T = L / v
+    D = (w**2 - Om**2) ** 2 + (2 * zeta * w * Om) ** 2
+    A, B = (w**2 - Om**2) / D, -2 * zeta * w * Om / D
+    t = np.arange(0.0, positions[-1] / v + T + 4 * math.pi / w, dt)
+    acc = np.zeros_like(t)
+    for P, x in zip(loads, positions, strict=True):
+        f = P / (m * L / 2)
+        tau = t - x / v
+        C1 = -B * f
+        C2 = (zeta * w * C1 - f * A * Om) / wd
+
+
+        on = (tau >= 0) & (tau <= T)
+        q, qd = _forced(np.where(on, tau, 0.0), f, A, B, C1, C2, Om, w, wd, zeta)
+        acc += np.where(on, f * np.sin(Om * tau) - 2 * zeta * w * qd - w**2 * q, 0.0)
+        qT, qdT = _forced(np.array(T), f, A, B, C1, C2, Om, w, wd, zeta)
+        s = tau - T
+        after = s > 0
+        e = np.exp(-zeta * w * np.where(after, s, 0.0))
+        b = (qdT + zeta * w * qT) / wd
+        q = e * (qT * np.cos(wd * s) + b * np.sin(wd * s))
+        qd = e * ((-zeta * w * qT + wd * b) * np.cos(wd * s)
+                  + (-zeta * w * b - wd * qT) * np.sin(wd * s))
+        acc += np.where(after, -2 * zeta * w * qd - w**2 * q, 0.0)
+    return float(np.max(np.abs(acc))), w / (2 * math.pi)
+
+
+def test_deck_acceleration_first_mode_closed_form(resonant):
+    """EN 1990 A2.4.4.2.1(4)P on a worked example: one mode of a simply supported span (n0 from
+    the beam formula, zeta = 1.0 % from EN 1991-2 Table 6.6 for prestressed concrete, L >= 20 m,
+    no Delta zeta for L >= 30 m), the closed-form peak, the band max(30, 1.5 n0, n3) with
+    n3 = 9 n0, and the ballastless limit 5 m/s^2. Tolerance 0.2 %: the Newmark step T1/200
+    lengthens the period by 8e-5 (default_dt_s), the 20-element FE frequency is within 1e-6
+    of the beam formula, the band filter passes n0 with gain 1 - O(1e-9); measured -0.05 %
+    (1.2960 against 1.2966 m/s^2), and a 1 % change of zeta moves the hand value by 0.4 %."""
+    summary, comp, html, bridge = resonant
+    L = float(bridge.span_lengths_m[0])
+    EI = float(bridge.section.E.value) * float(bridge.section.Iv.value)
+    m = bridge.deck_mass_kg_m(None)  # ballastless deck (no track model in the moving load)
+    v = RES_SPEED_KMH / 3.6
+    a, n0 = _modal_acc_peak(L, m, EI, 0.01, [RES_LOAD_N] * RES_AXLES,
+                            [RES_SPACING_M * k for k in range(RES_AXLES)], v)
+    assert abs(v / (n0 * RES_SPACING_M) - 1) < 0.02  # the example is near resonance
+    s = summary.iloc[0]
+    assert s["bridge_f1_hz"] == pytest.approx(n0, rel=1e-4)
+    assert s["deck_acc_band_hz"] == pytest.approx(max(30.0, 1.5 * n0, 9 * n0), rel=1e-3)
+    assert s["deck_acc_vertical_max_ms2"] == pytest.approx(a, rel=2e-3)
+    r = _row(comp, "en1990_a2", "deck_acceleration")
+    assert r["value"] == pytest.approx(a, rel=2e-3)
+    assert r["limit"] == pytest.approx(5.0)  # ballastless track
+    assert r["status"] == ("pass" if a <= 5.0 else "fail")
     assert r["title"] in html
