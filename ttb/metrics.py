@@ -75,8 +75,8 @@ def filtered_wheel_forces(res, f_cut_hz: float = WHEEL_FORCE_CUTOFF_HZ) -> np.nd
 
 def bridge_window(res) -> ride.BridgeWindow:
     """The bridge window of a run (:func:`ttb.ride.bridge_window`): D = max(longest car,
-    2 s at the run's speed) before the front axle reaches the bridge and after the last axle
-    leaves it, clipped to the run."""
+    ``ride.WINDOW_TIME_S`` = 0.5 s at the run's speed) before the front axle reaches the bridge
+    and after the last axle leaves it, clipped to the run."""
     sys_ = res.sys
     x0 = [w["x0"] for w in sys_.wheel_info]
     car = max(float(vp.geometry.car_length.value) for vp in sys_.vehicles)
