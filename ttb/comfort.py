@@ -26,6 +26,7 @@ argument.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 from typing import Literal
@@ -290,8 +291,24 @@ def _check_cut(f_hz: float, fs_hz: float, what: str) -> None:
         raise ValueError(f"{what} must be in (0, fs/2 = {fs_hz / 2:g}) Hz, got {f_hz!r}")
 
 
-def lowpass(signal, fs_hz: float, f_cut_hz: float, order: int = 4) -> np.ndarray:
-    """Zero-phase Butterworth low-pass (``butter`` + ``sosfiltfilt``).
+@functools.lru_cache(maxsize=64)
+def _butter_sos(order: int, f_hz: float | tuple[float, float], btype: str,
+                fs_hz: float) -> np.ndarray:
+    wn = list(f_hz) if isinstance(f_hz, tuple) else f_hz
+    return scipy_signal().butter(order, wn, btype=btype, fs=fs_hz, output="sos")
+
+
+def butter_sos(order: int, f_hz: float | tuple[float, float], btype: str,
+               fs_hz: float) -> np.ndarray:
+    """Second-order sections of a Butterworth filter (``scipy.signal.butter``), designed once
+    per (order, corner(s), type, sampling rate); a copy (scipy's filters need a writable
+    array)."""
+    return _butter_sos(order, f_hz, btype, fs_hz).copy()
+
+
+def lowpass(signal, fs_hz: float, f_cut_hz: float, order: int = 4, axis: int = -1
+            ) -> np.ndarray:
+    """Zero-phase Butterworth low-pass (``butter`` + ``sosfiltfilt``) along ``axis``.
 
     ``order`` (default 4) is that of the single pass; filtering forward and backward squares the
     magnitude, so the gain at f_cut is 1/2 (-6 dB) and the roll-off 2·order·20 dB/decade, with
@@ -300,8 +317,8 @@ def lowpass(signal, fs_hz: float, f_cut_hz: float, order: int = 4) -> np.ndarray
     :func:`en1990_deck_cutoff_hz`); wheel forces Q, Y with 20 Hz (EN 14363, UIC 518).
     """
     _check_cut(f_cut_hz, fs_hz, "f_cut_hz")
-    sos = scipy_signal().butter(order, f_cut_hz, btype="lowpass", fs=fs_hz, output="sos")
-    return scipy_signal().sosfiltfilt(sos, np.asarray(signal, dtype=float))
+    sos = butter_sos(order, float(f_cut_hz), "lowpass", float(fs_hz))
+    return scipy_signal().sosfiltfilt(sos, np.asarray(signal, dtype=float), axis=axis)
 
 
 def bandpass(signal, fs_hz: float, f_low_hz: float = 0.4, f_high_hz: float = 10.0,
@@ -312,8 +329,7 @@ def bandpass(signal, fs_hz: float, f_low_hz: float = 0.4, f_high_hz: float = 10.
     _check_cut(f_high_hz, fs_hz, "f_high_hz")
     if not f_low_hz < f_high_hz:
         raise ValueError(f"f_low_hz ({f_low_hz:g}) must be < f_high_hz ({f_high_hz:g})")
-    sos = scipy_signal().butter(order, [f_low_hz, f_high_hz], btype="bandpass", fs=fs_hz,
-                              output="sos")
+    sos = butter_sos(order, (float(f_low_hz), float(f_high_hz)), "bandpass", float(fs_hz))
     return scipy_signal().sosfiltfilt(sos, np.asarray(signal, dtype=float))
 
 

@@ -31,11 +31,10 @@ moment).
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 
-from .comfort import lowpass, scipy_signal
+from .comfort import butter_sos, lowpass, scipy_signal
 
 #: Butterworth order of one pass of the zero-phase deck-acceleration low-pass
 FILTER_ORDER = 8
@@ -114,12 +113,11 @@ def _columns(phi: np.ndarray) -> np.ndarray:
     return np.flatnonzero(amp > 1e-12 * max(amp.max(initial=0.0), 1e-300))
 
 
-@lru_cache(maxsize=64)
 def _sos(band_hz: float, fs_hz: float) -> np.ndarray:
     fc = filter_corner_hz(band_hz)
     if not 0 < fc < fs_hz / 2:
         raise ValueError(f"deck filter corner {fc:g} Hz must be below fs/2 = {fs_hz / 2:g} Hz")
-    return scipy_signal().butter(FILTER_ORDER, fc, btype="lowpass", fs=fs_hz, output="sos")
+    return butter_sos(FILTER_ORDER, float(fc), "lowpass", float(fs_hz))
 
 
 class DeckEvaluator:

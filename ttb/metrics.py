@@ -53,6 +53,7 @@ import math
 import numpy as np
 
 from . import deck, ride
+from .coupled.layout import STAT_FASTENER_FORCE, STAT_RAIL_DEFLECTION, STAT_STRUCTURE_DISP
 from .indices import NAMES
 
 #: low-pass cut-off of wheel forces for the unloading rate (EN 14363 / UIC 518 processing)
@@ -68,9 +69,7 @@ def filtered_wheel_forces(res, f_cut_hz: float = WHEEL_FORCE_CUTOFF_HZ) -> np.nd
 
     if res.rec_every != 1 or res.rec_P.shape[0] < 16:
         return None
-    return lowpass(res.rec_P, 1.0 / res.dt, f_cut_hz, order=4) if res.rec_P.ndim == 1 else \
-        np.column_stack([lowpass(res.rec_P[:, w], 1.0 / res.dt, f_cut_hz)
-                         for w in range(res.rec_P.shape[1])])
+    return lowpass(res.rec_P, 1.0 / res.dt, f_cut_hz, order=4, axis=0)
 
 
 def bridge_window(res) -> ride.BridgeWindow:
@@ -216,9 +215,9 @@ def indices(res, train=None) -> tuple[dict[str, float], dict]:
         fs / max(res.rec_every, 1), wheelset_pairs(res.sys.wheel_info))
     ind.update(ind2)
     extra.update(extra2)
-    ind["rail_displacement_max_m"] = float(res.stats[3])
-    ind["fastener_force_max_N"] = float(res.stats[0])
-    ind["track_displacement_max_m"] = float(res.stats[1])
+    ind["rail_displacement_max_m"] = float(res.stats[STAT_RAIL_DEFLECTION])
+    ind["fastener_force_max_N"] = float(res.stats[STAT_FASTENER_FORCE])
+    ind["track_displacement_max_m"] = float(res.stats[STAT_STRUCTURE_DISP])
     for k in range(len(spans)):
         extra[f"deflection_max_span{k + 1}_m"] = float(dyn_span[k])
         extra[f"deflection_static_span{k + 1}_m"] = float(stat_span[k])

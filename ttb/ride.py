@@ -280,9 +280,7 @@ def wheel_force_qmax(P_filtered) -> float:
 
 
 def _lowpass_cols(x: np.ndarray, fs_hz: float, f_cut_hz: float) -> np.ndarray:
-    if x.ndim == 1:
-        return lowpass(x, fs_hz, f_cut_hz)
-    return np.column_stack([lowpass(x[:, j], fs_hz, f_cut_hz) for j in range(x.shape[1])])
+    return lowpass(x, fs_hz, f_cut_hz, axis=0)
 
 
 def _filtered_or_raw(x: np.ndarray, fs_hz: float, f_cut_hz: float, extra: dict,
