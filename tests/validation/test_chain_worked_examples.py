@@ -40,6 +40,7 @@ values.
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -212,10 +213,10 @@ RES_SPACING_M = 18.0
 RES_SPEED_KMH = 366.0
 
 
-@pytest.fixture(scope="module")
-def resonant(tmp_path_factory):
-    root = tmp_path_factory.mktemp("resonant")
-    bridge = library.load("bridge", "box32_chn").with_n_spans(1)
+def _axle_chain(root, n_spans: int, options: dict):
+    """The 12-axle train over box32_chn (n_spans spans, track on the girder axis) through
+    simulate -> aggregate -> check (EN 1990 A2, TB 10621) -> report."""
+    bridge = library.load("bridge", "box32_chn").with_n_spans(n_spans)
     bd = bridge.model_dump(mode="json", exclude_none=True)
     bd["track_eccentricity"] = {"value": 0.0, "unit": "m", "tag": "user",
                                 "source": "test: track on the girder axis"}
@@ -223,20 +224,25 @@ def resonant(tmp_path_factory):
              "axles": {"positions_m": [RES_SPACING_M * k for k in range(RES_AXLES)],
                        "loads_N": [RES_LOAD_N] * RES_AXLES, "source": "test", "tag": "user"}}
     case = {"study": "resonant", "model": "moving_load", "speed_kmh": RES_SPEED_KMH,
-            "bridge": bd, "train": train, "track": "slab_crts2",
-            "options": {"n_modes": 1, "static_correction": False}}
+            "bridge": bd, "train": train, "track": "slab_crts2", "options": options}
     res = simulate(case)
     assert res.summary["status"] == "ok", res.summary["reason"]
     out = root / "results" / "resonant"
     cdir = out / "cases" / res.summary["case_id"]
     write_result(res, cdir)
     summary = aggregate([cdir / "summary.parquet"])
-    comp = check(summary, load_codes(["en1990_a2"]), design_speed_kmh=350)
+    comp = check(summary, load_codes(["en1990_a2", "tb10621_2014"]), design_speed_kmh=350)
     summary.to_parquet(out / "summary.parquet")
     write_compliance(comp, out / "compliance.parquet", metadata={"design_speed_kmh": 350})
     info = render_report(out, out / "report" / "report.html", pdf=False, echo=lambda _m: None)
     html = info["html"].read_text(encoding="utf-8")
     return summary, comp, html, bridge
+
+
+@pytest.fixture(scope="module")
+def resonant(tmp_path_factory):
+    return _axle_chain(tmp_path_factory.mktemp("resonant"), 1,
+                       {"n_modes": 1, "static_correction": False})
 
 
 def _forced(s, f, A, B, C1, C2, Om, w, wd, zeta):
@@ -307,8 +313,28 @@ def test_deck_acceleration_first_mode_closed_form(resonant):
     assert s["bridge_f1_hz"] == pytest.approx(n0, rel=1e-4)
     assert s["deck_acc_band_hz"] == pytest.approx(max(30.0, 1.5 * n0, 9 * n0), rel=1e-3)
     assert s["deck_acc_vertical_max_ms2"] == pytest.approx(a, rel=2e-3)
+    for code in ("en1990_a2", "tb10621_2014"):  # TB 10621: the same band and limits
+        r = _row(comp, code, "deck_acceleration")
+        assert r["value"] == pytest.approx(a, rel=2e-3)
+        assert r["limit"] == pytest.approx(5.0)  # ballastless track
+        assert r["status"] == ("pass" if a <= 5.0 else "fail")
+        assert r["title"] in html
+
+
+def test_deck_acceleration_band_of_the_member_on_three_spans(tmp_path):
+    """The band max(30 Hz, 1.5 n0, n3) belongs to the member carrying the track: on three
+    equal simply supported spans the third mode of the whole model is the first mode of a
+    span (n0 again), but the member's n3 is 9 n0 = 50.9 Hz (Euler--Bernoulli span); the
+    compliance row quotes that band."""
+    summary, comp, _html, bridge = _axle_chain(tmp_path, 3, {})
+    L = float(bridge.span_lengths_m[0])
+    EI = float(bridge.section.E.value) * float(bridge.section.Iv.value)
+    n0 = math.pi / (2 * L**2) * math.sqrt(EI / bridge.deck_mass_kg_m(None))
+    band = max(30.0, 1.5 * n0, 9 * n0)
+    s = summary.iloc[0]
+    assert s["deck_acc_band_hz"] == pytest.approx(band, rel=1e-3)
+    for k in (1, 2, 3):
+        assert s[f"x_deck_acc_band_hz_span{k}"] == pytest.approx(band, rel=1e-3)
     r = _row(comp, "en1990_a2", "deck_acceleration")
-    assert r["value"] == pytest.approx(a, rel=2e-3)
-    assert r["limit"] == pytest.approx(5.0)  # ballastless track
-    assert r["status"] == ("pass" if a <= 5.0 else "fail")
-    assert r["title"] in html
+    quoted = re.search(r"deck_acc_band_hz = ([0-9.]+) Hz", r["note"])
+    assert quoted and float(quoted.group(1)) == pytest.approx(band, rel=1e-3), r["note"]
