@@ -80,17 +80,32 @@ def test_coupled_start_is_minus_the_approach():
     assert front_axle_start_m(_C()) == -42.0
 
 
-def test_numba_cache_outside_an_installed_package(tmp_path):
-    site = tmp_path / "lib" / "python3.11" / "site-packages" / "ttb"
-    site.mkdir(parents=True)
+def test_numba_cache_keyed_by_the_kernel_sources(tmp_path):
+    pkg = tmp_path / "pkg"
+    (pkg / "sub").mkdir(parents=True)
+    (pkg / "a.py").write_text("@njit(cache=True)\ndef f(): pass\n")
+    (pkg / "sub" / "b.py").write_text("@njit(cache=True)\ndef g(): return f()\n")
+    (pkg / "report.py").write_text("x = 1\n")  # no kernel: not part of the key
     env = {"XDG_CACHE_HOME": str(tmp_path / "xdg")}
+    first = ttb.numba_cache_dir(pkg, env)
     if sys.platform.startswith("linux"):
-        assert ttb.numba_cache_dir(site, env) == str(tmp_path / "xdg" / "ttb" / "numba")
-    assert ttb.numba_cache_dir(site, {"NUMBA_CACHE_DIR": "/x"}) is None   # the user's wins
-    assert ttb.numba_cache_dir(tmp_path, env) is None   # a writable source checkout
-    # in a fresh interpreter the checkout keeps numba's default; a set value is kept
+        assert Path(first).parent == tmp_path / "xdg" / "ttb" / "numba"
+    assert Path(first).name == ttb.kernel_sources_key(pkg)
+    (pkg / "report.py").write_text("x = 2\n")
+    assert ttb.numba_cache_dir(pkg, env) == first
+    # an edit of a called kernel's module gives a fresh folder (numba alone would keep the
+    # caller compiled against the old callee)
+    (pkg / "sub" / "b.py").write_text("@njit(cache=True)\ndef g(): return 2 * f()\n")
+    assert ttb.numba_cache_dir(pkg, env) != first
+    assert ttb.numba_cache_dir(pkg, {"NUMBA_CACHE_DIR": "/x"}) is None   # the user's wins
+    # in a fresh interpreter a set value is kept, and an unset one gets the keyed folder
     code = "import os, ttb; print(os.environ.get('NUMBA_CACHE_DIR'))"
+    base = {"PATH": "/usr/bin:/bin", "PYTHONPATH": str(ROOT), "HOME": str(tmp_path)}
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
-                         env={"PATH": "/usr/bin:/bin", "PYTHONPATH": str(ROOT),
-                              "NUMBA_CACHE_DIR": str(tmp_path / "mine")}, cwd=tmp_path)
+                         env={**base, "NUMBA_CACHE_DIR": str(tmp_path / "mine")}, cwd=tmp_path)
     assert out.stdout.strip() == str(tmp_path / "mine"), out.stderr
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         env={**base, "XDG_CACHE_HOME": str(tmp_path / "xdg")}, cwd=tmp_path)
+    key = ttb.kernel_sources_key(Path(ttb.__file__).parent)
+    if sys.platform.startswith("linux"):
+        assert out.stdout.strip() == str(tmp_path / "xdg" / "ttb" / "numba" / key), out.stderr
