@@ -13,7 +13,8 @@ Headers carry units: ``name [unit]``. A column of one physical quantity gets its
 the compliance ``value`` and ``limit`` columns hold the unit of their row's ``unit`` column and
 read ``value [unit col.]``. :func:`strip_unit` gives back the column name.
 
-xlsx: one workbook ``<study>.xlsx`` with a sheet per table (openpyxl). csv: ``summary.csv``,
+xlsx: one workbook ``<study>.xlsx`` with a sheet per table (written with xlsxwriter, read
+back with openpyxl). csv: ``summary.csv``,
 ``compliance.csv``, ``governing.csv`` (UTF-8, comma separated). Default output folder:
 ``RESULTS_DIR/export/``; the report links what it finds there (:func:`export_links`).
 """
@@ -171,17 +172,16 @@ def export(results_dir: str | Path, fmt: str = "xlsx", out_dir: str | Path | Non
     about = _about(results_dir, t["summary"])
     p = out / f"{about.at[0, 'value'] or results_dir.name}.xlsx"
     tmp = p.with_name(f".{p.stem}.tmp.xlsx")
-    with pd.ExcelWriter(tmp, engine="openpyxl") as xw:
+    with pd.ExcelWriter(tmp, engine="xlsxwriter") as xw:
         about.to_excel(xw, sheet_name="about", index=False)
         for name, df in sheets.items():
             df.to_excel(xw, sheet_name=name, index=False, inf_rep="inf")
             ws = xw.sheets[name]
-            ws.freeze_panes = "B2"
-            for k, col in enumerate(df.columns, start=1):
-                width = min(40, max(8, len(str(col)) + 2))
-                ws.column_dimensions[ws.cell(row=1, column=k).column_letter].width = width
-        xw.sheets["about"].column_dimensions["A"].width = 26
-        xw.sheets["about"].column_dimensions["B"].width = 100
+            ws.freeze_panes(1, 1)
+            for k, col in enumerate(df.columns):
+                ws.set_column(k, k, min(40, max(8, len(str(col)) + 2)))
+        xw.sheets["about"].set_column(0, 0, 26)
+        xw.sheets["about"].set_column(1, 1, 100)
     tmp.replace(p)
     return [p]
 

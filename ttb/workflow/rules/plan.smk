@@ -26,6 +26,9 @@ rule hslm_sweep:
         summary=f"{OUT}/hslm/{{group}}/summary.parquet",
     log:
         f"{STUDY_LOGS}/hslm/{{group}}.log",
+    # a sweep runs for about a minute, a case for seconds: the sweeps go first, so that
+    # the short case jobs fill the cores at the end instead of one sweep forming the tail
+    priority: 5
     threads: 1
     resources:
         mem_mb=STUDY.resources.mem_mb,
