@@ -22,12 +22,12 @@ run: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest -q -n auto --dist loadfile
+	$(BIN)/python -m pytest -q -n auto --dist loadgroup --no-loadscope-reorder
 
 # the quick developer loop (tests/conftest.py marks the slow tiers)
 test-quick: $(STAMP)
 	$(BIN)/ruff check .
-	$(BIN)/python -m pytest -q -n auto --dist loadfile -m "not slow"
+	$(BIN)/python -m pytest -q -n auto --dist loadgroup --no-loadscope-reorder -m "not slow"
 
 # Debian packages some tests and the PDF report use (Chromium); the SLURM test installs
 # slurm-wlm/munge in its own fixture. Needs root + apt-get, else says why and goes on.

@@ -30,10 +30,30 @@ SLOW_TESTS = (
 )
 
 #: the longest modules first (``pytest --durations``), so that ``pytest -n auto --dist
-#: loadfile`` (make test) starts them at once and the short ones fill in around them
-FIRST = ("workflow/test_reproducibility.py", "workflow/test_nightly_e2e.py",
-         "workflow/test_e2e.py", "workflow/test_wheel.py", "validation/test_spatial_dynamics.py",
-         "fuzz/test_fuzz.py", "validation/test_vbi2d.py")
+#: loadgroup --no-loadscope-reorder`` (make test; without the last flag xdist orders the
+#: groups by their number of tests) starts them at once and the short ones fill in around them
+FIRST = ("workflow/test_reproducibility.py", "workflow/test_e2e.py",
+         "workflow/test_nightly_e2e.py", "workflow/test_wheel.py",
+         "validation/test_spatial_dynamics.py", "fuzz/test_fuzz.py", "validation/test_vbi2d.py")
+
+#: xdist groups (``--dist loadgroup``): every test runs in the group of its module (one worker
+#: per module, as ``--dist loadfile``), except these (module, test-name prefix) -> group. The
+#: end-to-end and reproducibility tests share one reference run of the tiny study
+#: (wfhelpers.reference_run, cached per worker), so they form one group; the end-to-end
+#: tests that do not read it keep a group of their own so they run elsewhere meanwhile.
+GROUPS = (
+    ("workflow/test_e2e.py", "test_failing_case", "workflow/test_e2e.py::failing"),
+    ("workflow/test_e2e.py", "test_workflow_lint", "workflow/test_e2e.py::lint"),
+    ("workflow/test_e2e.py", "", "tiny_reference"),
+    ("workflow/test_reproducibility.py", "", "tiny_reference"),
+)
+
+
+def _group(rel: str, name: str) -> str:
+    for module, prefix, group in GROUPS:
+        if rel == module and name.startswith(prefix):
+            return group
+    return rel
 
 _ROOT = Path(__file__).resolve().parent
 
@@ -54,5 +74,6 @@ def pytest_collection_modifyitems(config, items):
         if (rel.split("/", 1)[0] in SLOW_DIRS or rel in SLOW_MODULES
                 or any(rel == m and item.name.startswith(t) for m, t in SLOW_TESTS)):
             item.add_marker(slow)
+        item.add_marker(pytest.mark.xdist_group(_group(rel, item.name)))
     rank = {m: i for i, m in enumerate(FIRST)}
     items.sort(key=lambda it: rank.get(_rel(it) or "", len(FIRST)))  # stable: order kept

@@ -1,6 +1,7 @@
 """End to end: the tiny study (2 short moving-load cases and its HSLM sweep) through the whole
-Snakemake workflow in a temporary working directory, then the rerun-on-change behaviour and a
-study with a failing case.
+Snakemake workflow in a temporary working directory (the reference run that
+test_reproducibility shares, wfhelpers.reference_run), then the rerun-on-change behaviour on a
+copy of it and a study with a failing case.
 
 What is asserted:
 - summary.parquet: one row per case and one per HSLM train x speed of the plan, the documented
@@ -32,7 +33,7 @@ import duckdb
 import pandas as pd
 import pytest
 import yaml
-from wfhelpers import NUMBA_ROOT
+from wfhelpers import NUMBA_ROOT, reference_run
 
 from ttb.aggregate import read_metadata
 from ttb.channels import read_units
@@ -81,10 +82,10 @@ def planned_cases(out: str) -> set[str]:
 
 @pytest.fixture(scope="module")
 def tiny_run(tmp_path_factory):
-    wd = tmp_path_factory.mktemp("e2e")
-    proc = ttb_run(TINY, wd)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    return wd, proc
+    """The tiny study's reference run (wfhelpers.reference_run, shared with
+    test_reproducibility: the same xdist group): (workdir, last process, fingerprint)."""
+    ref = reference_run(tmp_path_factory)
+    return ref["wd"], ref["proc"], ref["fingerprint"]
 
 
 def hslm_ids(study: Path) -> set[str]:
@@ -93,7 +94,7 @@ def hslm_ids(study: Path) -> set[str]:
 
 
 def test_summary_parquet(tiny_run):
-    wd, proc = tiny_run
+    wd, proc, _ = tiny_run
     path = wd / "results" / "tiny" / "summary.parquet"
     full = pd.read_parquet(path)
     hslm = full[full["train"].str.startswith("hslm_")]
@@ -130,7 +131,7 @@ def test_summary_parquet(tiny_run):
 def test_plan_json(tiny_run):
     import json
 
-    wd, _ = tiny_run
+    wd, _, _ = tiny_run
     plan = json.loads((wd / "results" / "tiny" / "plan.json").read_text())
     g, = plan["groups"]
     assert g["bridge"] == "box24_chn" and g["required"] is True
@@ -141,7 +142,7 @@ def test_plan_json(tiny_run):
 
 
 def test_compliance_parquet(tiny_run):
-    wd, _ = tiny_run
+    wd, _, _ = tiny_run
     path = wd / "results" / "tiny" / "compliance.parquet"
     c = pd.read_parquet(path)
     assert list(c.columns[:len(COMPLIANCE_COLUMNS)]) == list(COMPLIANCE_COLUMNS)
@@ -182,7 +183,7 @@ class _Imgs(HTMLParser):
 
 
 def test_report(tiny_run):
-    wd, proc = tiny_run
+    wd, proc, _ = tiny_run
     html = wd / "results" / "tiny" / "report" / "report.html"
     assert f"report: {html.resolve()}" in proc.stdout
     p = _Imgs()
@@ -200,12 +201,14 @@ def test_report(tiny_run):
 
 
 def test_rerun_on_change(tiny_run, tmp_path):
-    wd, _ = tiny_run
-    out = dry_run(TINY, wd)
+    ref, _, fp = tiny_run
+    wd = tmp_path / "wd"  # a copy: the reference run stays as it is for the other tests
+    shutil.copytree(ref, wd, symlinks=True)
+    out = dry_run(TINY, wd, fp)
     assert "Nothing to be done" in out, out[-2000:]
     # removing the numba cache re-runs nothing (the warm-up flag lives under results/)
     shutil.rmtree(wd / ".cache")
-    assert "Nothing to be done" in dry_run(TINY, wd)
+    assert "Nothing to be done" in dry_run(TINY, wd, fp)
     # a model change: every case re-runs, with "params changed" among the reasons
     out = dry_run(TINY, wd, "e2e0fingerprint2")
     assert n_jobs(out, "simulate") == 2
@@ -218,7 +221,7 @@ def test_rerun_on_change(tiny_run, tmp_path):
     study2 = tmp_path / "tiny.yaml"
     study2.write_text(yaml.safe_dump(edited))
     new_ids = {c["case_id"] for c in expand(study2)} - {c["case_id"] for c in expand(TINY)}
-    out = dry_run(study2, wd)
+    out = dry_run(study2, wd, fp)
     assert len(new_ids) == 1 and n_jobs(out, "simulate") == 1
     assert planned_cases(out) == new_ids
     assert n_jobs(out, "aggregate") == 1 and n_jobs(out, "report") == 1

@@ -10,13 +10,15 @@
   completes, and its results are identical to an uninterrupted run: nothing lost, nothing
   corrupt, no temporary file left behind. Recovery is the documented one (docs/cluster.md):
   ``snakemake --unlock`` (a kill -9 leaves Snakemake's lock), then the same run again
-  (``--rerun-incomplete`` re-runs the jobs that were running); the killed run and the re-run
-  use ``--cores 1``, the reference ``--cores 2``, so the comparison also shows that the core
-  count does not change a result;
+  (``--rerun-incomplete`` re-runs the jobs that were running); the killed run uses
+  ``--cores 1`` (so it is killed after its first case, with the warm-up and that case
+  computed on one core), the re-run and the reference ``--cores 2``, so the comparison also
+  shows that the core count does not change a result;
 - the tiny study through a real SLURM cluster gives the same results (last section).
 
-These tests share one reference run (wfhelpers.reference_run), so they live in one module
-(``pytest -n --dist loadfile`` keeps a module on one worker).
+These tests share one reference run (wfhelpers.reference_run) with test_e2e; tests/conftest.py
+puts both modules in one xdist group (``pytest -n --dist loadgroup`` keeps a group on one
+worker).
 
 SLURM: The test starts a single-node SLURM cluster on this machine with
 ``workflow/cluster/start_local_slurm.sh`` (Debian's slurm-wlm and munge, installed by the
@@ -147,10 +149,9 @@ def test_kill9_midrun_then_rerun(ref_run, tmp_path):
     assert not (wd / "results" / TINY_NAME / "compliance.parquet").exists()
 
     # recovery: unlock (the kill left Snakemake's lock), then the same run again
-    # (`ttb run --unlock` removes the lock first, then runs the study)
-    # on one core, like the killed run: the result is a --cores 1 result throughout, compared
-    # with the --cores 2 reference below
-    rerun = ttb("run", TINY, "--cores", "1", "--directory", wd, "--unlock")
+    # (`ttb run --unlock` removes the lock first, then runs the study); the case computed by
+    # the one-core killed run is compared with the two-core reference below
+    rerun = ttb("run", TINY, "--cores", "2", "--directory", wd, "--unlock")
     assert rerun.returncode == 0, explain(rerun)
 
     # nothing lost, nothing corrupt: every case and table identical to the uninterrupted run

@@ -1,4 +1,4 @@
-"""Helpers of the scale-out / nightly workflow tests (test_reproducibility with its SLURM test,
+"""Helpers of the workflow tests (test_e2e, test_reproducibility with its SLURM test,
 test_nightly_e2e): run ``ttb`` as a user would, load and compare study results."""
 
 from __future__ import annotations
@@ -80,13 +80,15 @@ _REFERENCE: dict = {}
 
 
 def reference_run(tmp_path_factory) -> dict:
-    """The tiny study run locally with ``--cores 2``, once per test session (shared by the
-    reproducibility, SLURM and nightly tests as the reference result).
+    """The tiny study run locally with ``--cores 2``, once per test worker (shared by the
+    end-to-end, reproducibility and SLURM tests as the reference result; tests/conftest.py
+    puts them in one xdist group, so one worker runs them all).
 
     It runs in three steps -- the numba warm-up job alone, the case jobs (the fan-out), then
-    the rest -- so that the numba cache can be inspected between them. Returns ``{"wd":
-    workdir, "fingerprint": the model fingerprint pinned for every step,
-    "cache_after_warmup": snapshot, "cache_after_fanout": snapshot}``.
+    the rest of the workflow up to the report -- so that the numba cache can be inspected
+    between them. Returns ``{"wd": workdir, "fingerprint": the model fingerprint pinned for
+    every step, "cache_after_warmup": snapshot, "cache_after_fanout": snapshot, "proc": the
+    last step's completed process}``.
     """
     if _REFERENCE:
         return _REFERENCE
@@ -109,10 +111,10 @@ def reference_run(tmp_path_factory) -> dict:
     pinned = re.search(r"model_fingerprint=([0-9a-f]{16})", proc.stderr)
     assert pinned and pinned.group(1) == fp, proc.stderr[-2000:]
     fanned = tree_snapshot(cache)
-    proc = run_study(wd, cores=2, env=pin)
+    proc = ttb("run", TINY, "--cores", "2", "--directory", wd, env=pin)  # the whole workflow
     assert proc.returncode == 0, explain(proc)
     _REFERENCE.update(wd=wd, fingerprint=fp, cache_after_warmup=warm,
-                      cache_after_fanout=fanned)
+                      cache_after_fanout=fanned, proc=proc)
     return _REFERENCE
 
 
