@@ -454,10 +454,12 @@ def write_plan(plan: dict, path: str | Path) -> Path:
 def run_hslm_job(job: dict, echo=None) -> list[dict]:
     """Run an HSLM job (:func:`build_plan`): every train over its speeds, in-process, with one
     :class:`ttb.moving_load.MovingLoadAnalysis`. Returns the summary rows (one per train x
-    speed, the schema of :data:`ttb.simulate.SUMMARY_COLUMNS` plus ``x_*`` extras). A
+    speed, the schema of :data:`ttb.simulate.SUMMARY_COLUMNS` plus ``x_*`` extras, with the
+    static design-load indices of the bridge as on a simulated case row). A
     numerical failure, or a bridge the options cannot analyse, gives the rows
     ``status: failed`` with the reason (the study goes on, as for a failed case)."""
     from .case import build_case
+    from .design_loads import summary_indices
     from .moving_load import MovingLoadAnalysis, as_axle_train
     from .provenance import model_fingerprint, version
     from .results import STATUS_FAILED, STATUS_OK, NumericalFailure
@@ -499,6 +501,8 @@ def run_hslm_job(job: dict, echo=None) -> list[dict]:
             if failure is None:
                 idx, extra = an.indices(out[j])
                 row.update({k: float(x) for k, x in idx.items()})
+                # the static design-load effects, as on every successful case row
+                row.update(summary_indices(case.bridge))
                 row.update({f"x_{k}": x for k, x in extra.items()})
                 row["status"], row["reason"] = STATUS_OK, None
             else:

@@ -206,6 +206,10 @@ def test_hslm_job_rows_match_the_equivalent_moving_load_cases(tmp_path):
     ref = simulate(case).summary
     for k in ("deflection_max_m", "deck_acc_vertical_max_ms2", "phi_dyn"):
         assert row[k] == pytest.approx(ref[k], rel=1e-9), k
+    # the static design-load effects too: EN 1991-2 eq. 6.14 compares the HSLM rows with
+    # Phi x alpha x LM71, so they must carry the LM71 (and ZK) columns
+    for k in ("lm71_deflection_m", "lm71_moment_Nm", "zk_deflection_m", "lm71_twist_mm_3m"):
+        assert np.isfinite(row[k]) and row[k] == pytest.approx(ref[k], rel=1e-12), k
     # written in the summary schema, aggregated with the case summaries
     from ttb.aggregate import aggregate
     from ttb.simulate import SUMMARY_COLUMNS, write_result
