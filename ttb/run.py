@@ -103,21 +103,48 @@ def _fmt_duration(s: float) -> str:
 
 
 class Progress:
-    """Cases done / total and the time left, from the case summaries on disk."""
+    """Cases done / total and the time left, from the case summaries on disk.
+
+    A summary counts as done when it was written during this run, or when it was written
+    for this run's model fingerprint (a case Snakemake keeps): summaries of an earlier model
+    stay on disk until Snakemake re-runs their case, and do not count."""
 
     def __init__(self, cases_dir: Path, case_ids: list[str], echo: Callable[[str], object],
-                 interactive: bool):
+                 interactive: bool, fingerprint: str | None = None):
         self.cases_dir = cases_dir
         self.ids = list(case_ids)
         self.echo = echo
         self.interactive = interactive
+        self.fingerprint = fingerprint
         self.t0 = time.monotonic()
+        self.t0_wall = time.time()
+        self._seen: dict[str, tuple[int, bool]] = {}  # id -> (mtime_ns, done)
         self.done0 = self.count()
         self.steps = ""
         self._last = ("", -math.inf)
 
+    def _done(self, case_id: str) -> bool:
+        path = self.cases_dir / case_id / "summary.parquet"
+        try:
+            mtime = path.stat().st_mtime_ns
+        except OSError:
+            return False
+        hit = self._seen.get(case_id)
+        if hit is not None and hit[0] == mtime:
+            return hit[1]
+        done = self.fingerprint is None or mtime >= int(self.t0_wall * 1e9)
+        if not done:
+            from .aggregate import read_metadata
+
+            try:
+                done = read_metadata(path).get("model_fingerprint") == self.fingerprint
+            except Exception:  # a summary being written, or not ttb's: not done yet
+                done = False
+        self._seen[case_id] = (mtime, done)
+        return done
+
     def count(self) -> int:
-        return sum((self.cases_dir / c / "summary.parquet").exists() for c in self.ids)
+        return sum(self._done(c) for c in self.ids)
 
     def line(self) -> str:
         done = self.count()
@@ -309,7 +336,9 @@ def run_study(cmd: list[str], *, study_name: str, case_ids: list[str], workdir: 
     log = wd / "logs" / study_name / "run.log"
     log.parent.mkdir(parents=True, exist_ok=True)
     out = wd / results / study_name
-    prog = Progress(out / "cases", case_ids, echo, interactive=sys.stderr.isatty())
+    fp = next((a.split("=", 1)[1] for a in cmd if str(a).startswith("model_fingerprint=")), None)
+    prog = Progress(out / "cases", case_ids, echo, interactive=sys.stderr.isatty(),
+                    fingerprint=fp)
     offset = 0
     text_all = []
     with open(log, "w", encoding="utf-8") as fh:

@@ -3,11 +3,15 @@ progress line, the lock check against live processes, and error messages that na
 
 from __future__ import annotations
 
+import json
 import math
+import os
 import subprocess
 import sys
 import time
 
+import pyarrow as pa
+import pyarrow.parquet as pq
 import pytest
 from click.testing import CliRunner
 
@@ -86,6 +90,31 @@ def test_progress_line(tmp_path):
     p.feed("...\n3 of 9 steps (33%) done\n4 of 9 steps (44%) done\n")
     line = p.line()
     assert line.startswith("[2/4 cases, workflow 4/9 steps] about 1 min 00 s left"), line
+
+
+def test_progress_counts_only_summaries_of_this_model(tmp_path):
+    """A summary left by an earlier model (another fingerprint) is not done until its case
+    re-runs; one of this run's fingerprint (a kept case) or written during the run is."""
+    cases = tmp_path / "cases"
+    old = time.time() - 3600
+
+    def summary(cid, fp):
+        d = cases / cid
+        d.mkdir(parents=True, exist_ok=True)
+        p = d / "summary.parquet"
+        meta = {b"ttb": json.dumps({"model_fingerprint": fp}).encode()}
+        pq.write_table(pa.table({"case_id": [cid]}).replace_schema_metadata(meta), p)
+        os.utime(p, (old, old))
+        return p
+
+    fp = "0123456789abcdef"
+    summary("a", fp)              # this model: kept by Snakemake, done
+    stale = summary("b", "f" * 16)  # an earlier model: to be re-run
+    p = Progress(cases, ["a", "b", "c"], echo=lambda s: None, interactive=False,
+                 fingerprint=fp)
+    assert p.count() == 1
+    os.utime(stale, None)          # re-written during the run
+    assert p.count() == 2
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="needs /proc")
