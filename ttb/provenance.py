@@ -58,6 +58,22 @@ def _module_file(name: str) -> Path | None:
     return None
 
 
+def _statements(body: list[ast.stmt]):
+    """Every statement in ``body`` and, recursively, in the statement lists of its compound
+    statements (function and class bodies, branches, handlers, match cases). An import is a
+    statement, so this finds every import without visiting the expressions."""
+    todo = list(body)
+    while todo:
+        node = todo.pop()
+        yield node
+        for name in ("body", "orelse", "finalbody"):
+            todo.extend(getattr(node, name, None) or ())
+        for h in getattr(node, "handlers", None) or ():
+            todo.extend(h.body)
+        for case in getattr(node, "cases", None) or ():
+            todo.extend(case.body)
+
+
 def _imports(path: Path, module: str) -> set[str]:
     """ttb modules imported anywhere in ``path`` (top level or inside functions).
 
@@ -67,7 +83,7 @@ def _imports(path: Path, module: str) -> set[str]:
     tree = ast.parse(path.read_text(encoding="utf-8"))
     pkg = module.rsplit(".", 1)[0] if not path.name == "__init__.py" else module
     out: set[str] = set()
-    for node in ast.walk(tree):
+    for node in _statements(tree.body):
         if isinstance(node, ast.Import):
             out.update(a.name for a in node.names if a.name.split(".")[0] == "ttb")
         elif isinstance(node, ast.ImportFrom):
