@@ -42,6 +42,7 @@ from __future__ import annotations
 import math
 import re
 
+import markupsafe
 import numpy as np
 import pytest
 
@@ -231,7 +232,8 @@ def _axle_chain(root, n_spans: int, options: dict):
     cdir = out / "cases" / res.summary["case_id"]
     write_result(res, cdir)
     summary = aggregate([cdir / "summary.parquet"])
-    comp = check(summary, load_codes(["en1990_a2", "tb10621_2014"]), design_speed_kmh=350)
+    comp = check(summary, load_codes(["en1990_a2", "tb10621_2014", "en1991_2"]),
+                 design_speed_kmh=350)
     summary.to_parquet(out / "summary.parquet")
     write_compliance(comp, out / "compliance.parquet", metadata={"design_speed_kmh": 350})
     info = render_report(out, out / "report" / "report.html", pdf=False, echo=lambda _m: None)
@@ -256,8 +258,9 @@ def _forced(s, f, A, B, C1, C2, Om, w, wd, zeta):
     return q, qd
 
 
-def _modal_acc_peak(L, m, EI, zeta, loads, positions, v, dt=2e-4):
-    """Peak |acceleration| (m/s^2) at mid-span of a simply supported beam, first mode only,
+def _modal_peaks(L, m, EI, zeta, loads, positions, v, dt=2e-4):
+    """(peak downward displacement (m), peak |acceleration| (m/s^2), n0 (Hz)) at mid-span of
+    a simply supported beam, first mode only,
     under constant forces crossing at speed v: each axle is the half-sine modal force
     P sin(pi v tau / L) on the oscillator of modal mass m L / 2 during its passage tau in
     [0, L/v], free vibration after; the responses of the axles add (linear system).
@@ -271,6 +274,7 @@ def _modal_acc_peak(L, m, EI, zeta, loads, positions, v, dt=2e-4):
     A, B = (w**2 - Om**2) / D, -2 * zeta * w * Om / D
     t = np.arange(0.0, positions[-1] / v + T + 4 * math.pi / w, dt)
     acc = np.zeros_like(t)
+    disp = np.zeros_like(t)
     for P, x in zip(loads, positions, strict=True):
         f = P / (m * L / 2)
         tau = t - x / v
@@ -281,6 +285,7 @@ def _modal_acc_peak(L, m, EI, zeta, loads, positions, v, dt=2e-4):
         on = (tau >= 0) & (tau <= T)
         q, qd = _forced(np.where(on, tau, 0.0), f, A, B, C1, C2, Om, w, wd, zeta)
         acc += np.where(on, f * np.sin(Om * tau) - 2 * zeta * w * qd - w**2 * q, 0.0)
+        disp += np.where(on, q, 0.0)
         qT, qdT = _forced(np.array(T), f, A, B, C1, C2, Om, w, wd, zeta)
         s = tau - T
         after = s > 0
@@ -290,7 +295,8 @@ def _modal_acc_peak(L, m, EI, zeta, loads, positions, v, dt=2e-4):
         qd = e * ((-zeta * w * qT + wd * b) * np.cos(wd * s)
                   + (-zeta * w * b - wd * qT) * np.sin(wd * s))
         acc += np.where(after, -2 * zeta * w * qd - w**2 * q, 0.0)
-    return float(np.max(np.abs(acc))), w / (2 * math.pi)
+        disp += np.where(after, q, 0.0)
+    return float(disp.max()), float(np.max(np.abs(acc))), w / (2 * math.pi)
 
 
 def test_deck_acceleration_first_mode_closed_form(resonant):
@@ -306,8 +312,8 @@ def test_deck_acceleration_first_mode_closed_form(resonant):
     EI = float(bridge.section.E.value) * float(bridge.section.Iv.value)
     m = bridge.deck_mass_kg_m(None)  # ballastless deck (no track model in the moving load)
     v = RES_SPEED_KMH / 3.6
-    a, n0 = _modal_acc_peak(L, m, EI, 0.01, [RES_LOAD_N] * RES_AXLES,
-                            [RES_SPACING_M * k for k in range(RES_AXLES)], v)
+    _y, a, n0 = _modal_peaks(L, m, EI, 0.01, [RES_LOAD_N] * RES_AXLES,
+                             [RES_SPACING_M * k for k in range(RES_AXLES)], v)
     assert abs(v / (n0 * RES_SPACING_M) - 1) < 0.02  # the example is near resonance
     s = summary.iloc[0]
     assert s["bridge_f1_hz"] == pytest.approx(n0, rel=1e-4)
@@ -338,3 +344,41 @@ def test_deck_acceleration_band_of_the_member_on_three_spans(tmp_path):
     r = _row(comp, "en1990_a2", "deck_acceleration")
     quoted = re.search(r"deck_acc_band_hz = ([0-9.]+) Hz", r["note"])
     assert quoted and float(quoted.group(1)) == pytest.approx(band, rel=1e-3), r["note"]
+
+
+def test_eq614_deflection_first_mode_closed_form(resonant):
+    """EN 1991-2 6.4.6.5(3) eq. 6.14 on the same run: (1 + phi'_dyn + phi''/2) y_stat against
+    Phi2 alpha y_LM71. By hand: y_dyn the peak of the first-mode closed form (the run has no
+    static correction), y_stat the quasi-static crossing of the 12 axles over the exact
+    influence line P a (3 L^2 - 4 a^2) / (48 EI) (at most two axles on the span, scanned every
+    1 mm), phi'_dyn = y_dyn / y_stat - 1, phi'' = 0.56 e^{-(L/10)^2} + 0.50 (n0 L / 80 - 1)
+    e^{-(L/20)^2} (Annex C, v > 22 m/s; halved for careful maintenance), Phi2 = 1.44 /
+    (sqrt(L) - 0.2) + 0.82 and alpha = 1. Tolerance 0.3 % (the FE displacement of one mode
+    and the sampled peak, as for the acceleration)."""
+    summary, comp, html, bridge = resonant
+    L = float(bridge.span_lengths_m[0])
+    EI = float(bridge.section.E.value) * float(bridge.section.Iv.value)
+    m = bridge.deck_mass_kg_m(None)
+    v = RES_SPEED_KMH / 3.6
+    y_dyn, _a, n0 = _modal_peaks(L, m, EI, 0.01, [RES_LOAD_N] * RES_AXLES,
+                                 [RES_SPACING_M * k for k in range(RES_AXLES)], v)
+
+    def mid(a):  # mid-span deflection per unit load at a (0 off the span)
+        a = np.asarray(a, dtype=float)
+        b = np.minimum(a, L - a)
+        return np.where((a >= 0) & (a <= L), b * (3 * L**2 - 4 * b**2) / (48 * EI), 0.0)
+
+    heads = np.arange(0.0, L + RES_SPACING_M, 1e-3)
+    y_stat = RES_LOAD_N * float(np.max(mid(heads) + mid(heads - RES_SPACING_M)))
+    phi_pp = 0.56 * math.exp(-(L / 10) ** 2) + 0.50 * (n0 * L / 80 - 1) * math.exp(-(L / 20) ** 2)
+    value = (1 + (y_dyn / y_stat - 1) + phi_pp / 2) * y_stat
+    phi2 = 1.44 / (math.sqrt(L) - 0.2) + 0.82
+    limit = phi2 * 1.0 * _deflection_mid(L, EI, 250e3, 1.6, 80e3)
+    s = summary.iloc[0]
+    assert s["deflection_static_m"] == pytest.approx(y_stat, rel=1e-3)
+    assert s["deflection_max_m"] == pytest.approx(y_dyn, rel=3e-3)
+    r = _row(comp, "en1991_2", "eq614_deflection")
+    assert r["value"] == pytest.approx(value, rel=3e-3)
+    assert r["limit"] == pytest.approx(limit, rel=5e-3)
+    assert r["block"] == "comparison"
+    assert str(markupsafe.escape(r["title"])) in html  # the title has quotes, escaped in HTML
