@@ -76,7 +76,7 @@ def _chain(root, eccentric: bool):
     out = root / "results" / "chain"
     write_result(res, out / "cases" / res.summary["case_id"])
     summary = aggregate([out / "cases" / res.summary["case_id"] / "summary.parquet"])
-    codes = load_codes(["tb10621_2014", "en1990_a2"])
+    codes = load_codes(["tb10621_2014", "en1990_a2", "en1991_2"])
     comp = check(summary, codes, design_speed_kmh=350)
     summary.to_parquet(out / "summary.parquet")
     write_compliance(comp, out / "compliance.parquet", metadata={"design_speed_kmh": 350})
@@ -150,6 +150,23 @@ def _end_rotation_max(L, EI, P, spacing, q, step=0.01):
         udl = udl_all - q * float(np.sum(w[gap] * theta(xs[gap])))
         best = max(best, P * float(theta(loads).sum()) + udl)
     return best
+
+
+def test_lm71_deck_end_vertical_displacement(chain):
+    """EN 1991-2 6.5.4.5.2(3): the deck end at the overhang a beyond the bearing (box32_chn:
+    0.55 m, rigid bearings) turns with the end slope, so its vertical displacement is
+    a theta_end under LM71 (the group and the uniform load placed as for the ZK end rotation),
+    times Phi2 alpha, against 2 mm for a line speed above 160 km/h."""
+    summary, comp, html, L, EI = chain
+    a = float(library.load("bridge", "box32_chn").deck_end_overhang.value)
+    dv = a * _end_rotation_max(L, EI, 250e3, 1.6, 80e3)
+    assert summary["lm71_deck_end_dv_m"].iloc[0] == pytest.approx(dv, rel=5e-3)
+    phi2 = min(1.67, max(1.0, 1.44 / (math.sqrt(L) - 0.2) + 0.82))
+    r = _row(comp, "en1991_2", "deck_end_vertical_displacement")
+    assert r["value"] == pytest.approx(phi2 * dv, rel=5e-3)
+    assert r["limit"] == pytest.approx(0.002)
+    assert r["status"] == ("pass" if phi2 * dv <= 0.002 else "fail")
+    assert str(markupsafe.escape(r["title"])) in html
 
 
 def test_zk_end_rotation(chain):
