@@ -68,13 +68,13 @@ SPERLING_WINDOW_S = 5.0
 # c_mid/f² up to f_b, 1 above.
 _F_TABLE = {"vertical": (5.9, 20.0, 0.325, 400.0), "lateral": (5.4, 26.0, 0.8, 650.0)}
 
+
 def scipy_signal():
     """``scipy.signal``, imported on first use: its import takes about 1.5 s, and most ttb
     processes (study expansion, aggregation, checks, the workflow's own start) never filter."""
     import scipy.signal
 
     return scipy.signal
-
 
 
 def _direction(direction: str) -> str:

@@ -279,10 +279,6 @@ def wheel_force_qmax(P_filtered) -> float:
     return float(max(percentile_9985(P[:, w]) for w in range(P.shape[1])))
 
 
-def _lowpass_cols(x: np.ndarray, fs_hz: float, f_cut_hz: float) -> np.ndarray:
-    return lowpass(x, fs_hz, f_cut_hz, axis=0)
-
-
 def _filtered_or_raw(x: np.ndarray, fs_hz: float, f_cut_hz: float, extra: dict,
                      flag: str) -> np.ndarray:
     """x low-passed; the raw signal (flag set in extra) when the record is too short or the
@@ -290,7 +286,7 @@ def _filtered_or_raw(x: np.ndarray, fs_hz: float, f_cut_hz: float, extra: dict,
     try:
         if x.shape[0] < 30:
             raise ValueError("record too short")
-        return _lowpass_cols(x, fs_hz, f_cut_hz)
+        return lowpass(x, fs_hz, f_cut_hz, axis=0)
     except ValueError:
         extra[flag] = True
         return x

@@ -21,12 +21,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 import scipy.signal
+from chainhelpers import run_chain
 
 from ttb import library, trains
-from ttb.aggregate import aggregate
-from ttb.codes import check, load_codes, write_compliance
-from ttb.report import render_report
-from ttb.simulate import simulate, write_result
 
 TWO_CARS = {"name": "crh380a_2car", "description": "test: CRH380A end car + motor car",
             "kind": "formation",
@@ -50,21 +47,9 @@ def _case(irregular: bool) -> dict:
 @pytest.fixture(scope="module")
 def bv_chain(tmp_path_factory):
     out = tmp_path_factory.mktemp("bv") / "results" / "bv"
-    runs, paths = {}, []
-    for irregular in (True, False):
-        res = simulate(_case(irregular))
-        assert res.ok, res.reason
-        cdir = out / "cases" / res.summary["case_id"]
-        write_result(res, cdir)
-        paths.append(cdir / "summary.parquet")
-        runs[irregular] = res
-    summary = aggregate(paths)
-    comp = check(summary, load_codes(["en1990_a2"]), design_speed_kmh=350,
-                 comfort_level="very_good")
-    summary.to_parquet(out / "summary.parquet")
-    write_compliance(comp, out / "compliance.parquet", metadata={"design_speed_kmh": 350})
-    info = render_report(out, out / "report" / "report.html", pdf=False, echo=lambda _m: None)
-    return runs, comp, info["html"].read_text(encoding="utf-8")
+    (irregular, smooth), _summary, comp, html = run_chain(
+        [_case(True), _case(False)], out, ["en1990_a2"], comfort_level="very_good")
+    return {True: irregular, False: smooth}, comp, html
 
 
 def _hand_window_s() -> tuple[float, float]:

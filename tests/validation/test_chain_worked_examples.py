@@ -45,12 +45,9 @@ import re
 import markupsafe
 import numpy as np
 import pytest
+from chainhelpers import run_chain
 
 from ttb import library
-from ttb.aggregate import aggregate
-from ttb.codes import check, load_codes, write_compliance
-from ttb.report import render_report
-from ttb.simulate import simulate, write_result
 
 
 def _deflection_mid(L, EI, P, spacing, q):
@@ -71,17 +68,8 @@ def _chain(root, eccentric: bool):
                                     "source": "test: track on the girder axis"}
     case = {"study": "chain", "model": "moving_load", "speed_kmh": 350.0, "bridge": bd,
             "train": "crh380a_8car", "track": "slab_crts2"}
-    res = simulate(case)
-    assert res.summary["status"] == "ok", res.summary["reason"]
-    out = root / "results" / "chain"
-    write_result(res, out / "cases" / res.summary["case_id"])
-    summary = aggregate([out / "cases" / res.summary["case_id"] / "summary.parquet"])
-    codes = load_codes(["tb10621_2014", "en1990_a2", "en1991_2"])
-    comp = check(summary, codes, design_speed_kmh=350)
-    summary.to_parquet(out / "summary.parquet")
-    write_compliance(comp, out / "compliance.parquet", metadata={"design_speed_kmh": 350})
-    info = render_report(out, out / "report" / "report.html", pdf=False, echo=lambda _m: None)
-    html = info["html"].read_text(encoding="utf-8")
+    _res, summary, comp, html = run_chain([case], root / "results" / "chain",
+                                          ["tb10621_2014", "en1990_a2", "en1991_2"])
     span = float(bridge.span_lengths_m[0])
     sec = bridge.section
     EI = float(sec.E.value) * float(sec.Iv.value)
@@ -233,7 +221,7 @@ RES_SPEED_KMH = 366.0
 
 def _axle_chain(root, n_spans: int, options: dict):
     """The 12-axle train over box32_chn (n_spans spans, track on the girder axis) through
-    simulate -> aggregate -> check (EN 1990 A2, TB 10621) -> report."""
+    simulate -> aggregate -> check (EN 1990 A2, TB 10621, EN 1991-2) -> report."""
     bridge = library.load("bridge", "box32_chn").with_n_spans(n_spans)
     bd = bridge.model_dump(mode="json", exclude_none=True)
     bd["track_eccentricity"] = {"value": 0.0, "unit": "m", "tag": "user",
@@ -243,18 +231,8 @@ def _axle_chain(root, n_spans: int, options: dict):
                        "loads_N": [RES_LOAD_N] * RES_AXLES, "source": "test", "tag": "user"}}
     case = {"study": "resonant", "model": "moving_load", "speed_kmh": RES_SPEED_KMH,
             "bridge": bd, "train": train, "track": "slab_crts2", "options": options}
-    res = simulate(case)
-    assert res.summary["status"] == "ok", res.summary["reason"]
-    out = root / "results" / "resonant"
-    cdir = out / "cases" / res.summary["case_id"]
-    write_result(res, cdir)
-    summary = aggregate([cdir / "summary.parquet"])
-    comp = check(summary, load_codes(["en1990_a2", "tb10621_2014", "en1991_2"]),
-                 design_speed_kmh=350)
-    summary.to_parquet(out / "summary.parquet")
-    write_compliance(comp, out / "compliance.parquet", metadata={"design_speed_kmh": 350})
-    info = render_report(out, out / "report" / "report.html", pdf=False, echo=lambda _m: None)
-    html = info["html"].read_text(encoding="utf-8")
+    _res, summary, comp, html = run_chain([case], root / "results" / "resonant",
+                                          ["en1990_a2", "tb10621_2014", "en1991_2"])
     return summary, comp, html, bridge
 
 
